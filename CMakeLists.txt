@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.20)
+project(hopperflow VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release unless the caller asks otherwise: DEM runs are useless at -O0.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(HOPPERFLOW_NATIVE "Tune for this machine's CPU (-march=native)" ON)
+option(HOPPERFLOW_TESTS "Build the GoogleTest suite" ON)
+
+find_package(PkgConfig REQUIRED)
+# Debian ships a float and a double Bullet behind the same headers; only the
+# pkg-config module bullet-float64 pairs BT_USE_DOUBLE_PRECISION with the
+# -float64 libraries (the shipped BulletConfig-float64.cmake names a library
+# Debian does not have).
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+
+# Version for provenance: git describe at configure time.
+execute_process(COMMAND git describe --always --dirty --tags
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE HOPPERFLOW_GIT_VERSION
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT HOPPERFLOW_GIT_VERSION)
+  set(HOPPERFLOW_GIT_VERSION "${PROJECT_VERSION}-nogit")
+endif()
+configure_file(src/core/version.cpp.in ${CMAKE_BINARY_DIR}/generated/version.cpp @ONLY)
+
+add_library(hopperflow_warnings INTERFACE)
+target_compile_options(hopperflow_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
+if(HOPPERFLOW_NATIVE)
+  target_compile_options(hopperflow_warnings INTERFACE -march=native)
+endif()
+
+# Library: every stage under src/ except the command line, so tests link the same code.
+file(GLOB_RECURSE HOPPERFLOW_LIB_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/src/core/*.cpp ${CMAKE_SOURCE_DIR}/src/broadphase/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/contact/*.cpp ${CMAKE_SOURCE_DIR}/src/walls/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/integrate/*.cpp ${CMAKE_SOURCE_DIR}/src/sim/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/io/*.cpp ${CMAKE_SOURCE_DIR}/src/validate/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/bench/*.cpp)
+add_library(hopperflow_lib STATIC ${HOPPERFLOW_LIB_SOURCES} ${CMAKE_BINARY_DIR}/generated/version.cpp)
+target_include_directories(hopperflow_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${HDF5_INCLUDE_DIRS})
+target_link_libraries(hopperflow_lib PUBLIC PkgConfig::BULLET Eigen3::Eigen OpenMP::OpenMP_CXX
+  ${HDF5_C_LIBRARIES} Boost::program_options hopperflow_warnings)
+target_compile_definitions(hopperflow_lib PUBLIC ${HDF5_DEFINITIONS}
+  HOPPERFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_subdirectory(analysis)
+
+file(GLOB HOPPERFLOW_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
+add_executable(hopperflow ${HOPPERFLOW_APP_SOURCES})
+target_link_libraries(hopperflow PRIVATE hopperflow_lib hopperflow_analysis)
+
+if(HOPPERFLOW_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

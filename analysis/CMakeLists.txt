@@ -1,0 +1,5 @@
+# The instationarity analysis: reads run.h5 only (DESIGN.md's output contract).
+file(GLOB_RECURSE HOPPERFLOW_ANALYSIS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(hopperflow_analysis STATIC ${HOPPERFLOW_ANALYSIS_SOURCES})
+target_include_directories(hopperflow_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(hopperflow_analysis PUBLIC hopperflow_lib)

@@ -1,0 +1,49 @@
+#include <cstring>
+#include <iostream>
+#include <string_view>
+
+#include "app/commands.hpp"
+#include "core/version.hpp"
+
+namespace {
+struct Command {
+  const char* name;
+  int (*main)(int, char**);
+  const char* summary;
+};
+
+constexpr Command kCommands[] = {
+    {"run", hf::app::run_main, "fill a hopper, open it, discharge, write run.h5 (or integrate grains from a CSV)"},
+    {"analyze", hf::app::analyze_main, "turn a run.h5 into the study's diagnostics (analysis.h5, summary.json)"},
+    {"validate", hf::app::validate_main, "analytic contact benchmarks: measured vs exact, exit 1 on any failure"},
+    {"bench", hf::app::bench_main, "performance tables: broadphase strategies, full step"},
+    {"sweep", hf::app::sweep_main, "run the study's parametric series from a sweep file"},
+};
+
+void usage(std::ostream& os) {
+  os << "hopperflow " << hf::version() << " - DEM of granular discharge from conical hoppers\n\n"
+     << "usage: hopperflow <command> [options]   (hopperflow <command> --help for its options)\n\ncommands:\n";
+  for (const auto& c : kCommands) os << "  " << c.name << std::string(10 - std::strlen(c.name), ' ') << c.summary << '\n';
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    usage(std::cerr);
+    return 2;
+  }
+  const std::string_view name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    usage(std::cout);
+    return 0;
+  }
+  if (name == "--version") {
+    std::cout << hf::version() << '\n';
+    return 0;
+  }
+  for (const auto& c : kCommands)
+    if (name == c.name) return c.main(argc - 1, argv + 1);
+  std::cerr << "hopperflow: unknown command '" << name << "'\n\n";
+  usage(std::cerr);
+  return 2;
+}

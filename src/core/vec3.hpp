@@ -1,0 +1,8 @@
+#pragma once
+#include <Eigen/Core>
+
+namespace hf {
+// Eigen's Vector3d is 24 bytes with no alignment requirement, so it packs
+// densely in std::vector and needs no aligned allocator.
+using Vec3 = Eigen::Vector3d;
+}  // namespace hf
