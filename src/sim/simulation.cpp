@@ -1,0 +1,342 @@
+#include "sim/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/log.hpp"
+#include "sim/space_filling_order.hpp"
+
+namespace hf {
+
+namespace {
+
+// Sorted (key, shear) lookup used to hand springs from one pair list to the next.
+Vec3 find_shear(const std::vector<std::uint64_t>& keys, const std::vector<Vec3>& shear, std::uint64_t key) {
+  const auto it = std::lower_bound(keys.begin(), keys.end(), key);
+  return (it != keys.end() && *it == key) ? shear[it - keys.begin()] : Vec3::Zero();
+}
+
+void sort_history(std::vector<std::uint64_t>& keys, std::vector<Vec3>& values) {
+  std::vector<std::size_t> order(keys.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
+  std::vector<std::uint64_t> k2(keys.size());
+  std::vector<Vec3> v2(values.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    k2[k] = keys[order[k]];
+    v2[k] = values[order[k]];
+  }
+  keys.swap(k2);
+  values.swap(v2);
+}
+
+}  // namespace
+
+double Simulation::stable_time_step(const Particles& g, const ContactLaw& grain, const ContactLaw& wall) {
+  if (g.empty()) return std::numeric_limits<double>::infinity();
+  const double m_min = *std::min_element(g.mass.begin(), g.mass.end());
+  // Velocity Verlet is stable for omega dt < 2 on an undamped oscillator and
+  // for omega dt < 2 (sqrt(1 + z^2) - z) with damping ratio z. The tangential
+  // spring of a solid sphere (rotation included) has omega_t^2 = 7/2 k_t / m_eff.
+  auto limit = [](const ContactLaw& law, double m_eff) {
+    const double z = law.damping_ratio;
+    const double dt_n = 2.0 / std::sqrt(law.kn / m_eff) * (std::sqrt(1 + z * z) - z);
+    const double dt_t = 2.0 / std::sqrt(3.5 * law.kt / m_eff);
+    return std::min(dt_n, dt_t);
+  };
+  return std::min(limit(grain, 0.5 * m_min), limit(wall, m_min));
+}
+
+double Simulation::shortest_contact_duration(const Particles& g, const ContactLaw& law) {
+  if (g.empty()) return std::numeric_limits<double>::infinity();
+  const double m_eff = 0.5 * *std::min_element(g.mass.begin(), g.mass.end());
+  const double z = law.damping_ratio;
+  return M_PI / (std::sqrt(law.kn / m_eff) * std::sqrt(1 - z * z));
+}
+
+Simulation::Simulation(Particles grains, SimulationSettings settings)
+    : grains_(std::move(grains)), settings_(std::move(settings)), neighbors_(settings_.broadphase, settings_.skin) {
+  if (!(settings_.dt > 0)) throw std::invalid_argument("time step must be > 0");
+  const double limit = stable_time_step(grains_, settings_.grain_law, settings_.wall_law);
+  if (settings_.dt > limit) {
+    std::ostringstream os;
+    os << "time step " << settings_.dt << " is beyond the stability limit " << limit
+       << " of the stiffest contact of the lightest grain (tangential mode sqrt(7 kt / 2 m_eff))";
+    throw std::invalid_argument(os.str());
+  }
+  const double steps_per_contact = shortest_contact_duration(grains_, settings_.grain_law) / settings_.dt;
+  if (steps_per_contact < 20) {
+    std::ostringstream os;
+    os << "time step " << settings_.dt << " resolves the lightest grains' contact with only " << steps_per_contact
+       << " steps (fewer than 20): expect errors in restitution";
+    log_warning(os.str());
+  }
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::add_wall(std::unique_ptr<Wall> wall) {
+  walls_.push_back(std::move(wall));
+  wall_contacts_.emplace_back();
+  invalidate_pairs();
+}
+
+void Simulation::remove_wall(const std::string& name) {
+  for (std::size_t w = 0; w < walls_.size(); ++w)
+    if (walls_[w]->name() == name) {
+      walls_.erase(walls_.begin() + w);
+      wall_contacts_.erase(wall_contacts_.begin() + w);
+      invalidate_pairs();
+      return;
+    }
+  throw std::invalid_argument("no wall named '" + name + "'");
+}
+
+TangentialHistory Simulation::export_history() const {
+  TangentialHistory h;
+  for (std::size_t p = 0; p < pairs_.size(); ++p)
+    if (pairs_.shear[p].squaredNorm() > 0) {  // springs of pairs apart are zero
+      h.pair_keys.push_back(pair_key(grains_.id[pairs_.pair[p].i], grains_.id[pairs_.pair[p].j]));
+      h.pair_shear.push_back(pairs_.shear[p]);
+    }
+  for (std::size_t w = 0; w < wall_contacts_.size(); ++w) {
+    const auto& wc = wall_contacts_[w];
+    for (std::size_t k = 0; k < wc.candidates.grain.size(); ++k)
+      for (int t = 0; t < wc.count[k]; ++t) {
+        const auto& s = wc.shear[k * kMaxWallTouches + t];
+        if (s.squaredNorm() > 0) {
+          h.wall_keys.push_back(wall_key(w, t, grains_.id[wc.candidates.grain[k]]));
+          h.wall_shear.push_back(s);
+        }
+      }
+  }
+  sort_history(h.pair_keys, h.pair_shear);
+  sort_history(h.wall_keys, h.wall_shear);
+  return h;
+}
+
+void Simulation::import_history(const TangentialHistory& h) {
+  if (!pairs_valid_) rebuild_pairs();
+  for (std::size_t p = 0; p < pairs_.size(); ++p)
+    pairs_.shear[p] = find_shear(h.pair_keys, h.pair_shear,
+                                 pair_key(grains_.id[pairs_.pair[p].i], grains_.id[pairs_.pair[p].j]));
+  for (std::size_t w = 0; w < wall_contacts_.size(); ++w) {
+    auto& wc = wall_contacts_[w];
+    // Until the next force evaluation counts the touches, every slot may hold a spring.
+    std::fill(wc.count.begin(), wc.count.end(), kMaxWallTouches);
+    for (std::size_t k = 0; k < wc.candidates.grain.size(); ++k)
+      for (int t = 0; t < kMaxWallTouches; ++t)
+        wc.shear[k * kMaxWallTouches + t] =
+            find_shear(h.wall_keys, h.wall_shear, wall_key(w, t, grains_.id[wc.candidates.grain[k]]));
+  }
+}
+
+void Simulation::checkpoint_boundary() { rebuild_pairs(); }
+
+void Simulation::restore(const RestoredState& s) {
+  time_ = s.time;
+  step_count_ = s.step_count;
+  removed_ids_ = s.removed_ids;
+  removed_mass_ = s.removed_mass;
+  // The rebuild below repeats the one checkpoint_boundary() made: the same
+  // re-ordering decision (an identity on already ordered grains), no removal.
+  stats_.rebuilds = s.rebuilds_at_checkpoint - 1;
+  pairs_valid_ = false;
+  rebuild_pairs();
+  import_history(s.history);
+}
+
+void Simulation::remove_fallen() {
+  if (!(settings_.removal_z > -std::numeric_limits<double>::infinity())) return;
+  std::vector<char> keep(grains_.size(), 1);
+  bool any = false;
+  for (std::size_t k = 0; k < grains_.size(); ++k)
+    if (grains_.position[k].z() < settings_.removal_z) {
+      keep[k] = 0;
+      any = true;
+      removed_ids_.push_back(grains_.id[k]);
+      removed_mass_ += grains_.mass[k];
+    }
+  if (any) grains_.compact(keep);
+}
+
+void Simulation::rebuild_pairs() {
+  const auto t0 = std::chrono::steady_clock::now();
+  TangentialHistory carried = export_history();
+
+  remove_fallen();
+  if (settings_.reorder_every > 0 && stats_.rebuilds % settings_.reorder_every == 0)
+    grains_.permute(morton_order(grains_.position, 1.0));
+
+  std::vector<CandidatePair> pairs;
+  neighbors_.rebuild(grains_, pairs);
+  pairs_.reset(std::move(pairs), grains_.size());
+  for (std::size_t p = 0; p < pairs_.size(); ++p)
+    pairs_.shear[p] = find_shear(carried.pair_keys, carried.pair_shear,
+                                 pair_key(grains_.id[pairs_.pair[p].i], grains_.id[pairs_.pair[p].j]));
+
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    auto& wc = wall_contacts_[w];
+    walls_[w]->find_candidates(grains_.position, grains_.radius, 0.5 * neighbors_.skin(), wc.candidates);
+    wc.reset_sizes();
+    if (!carried.wall_keys.empty())
+      for (std::size_t k = 0; k < wc.candidates.grain.size(); ++k)
+        for (int t = 0; t < kMaxWallTouches; ++t)
+          wc.shear[k * kMaxWallTouches + t] =
+              find_shear(carried.wall_keys, carried.wall_shear, wall_key(w, t, grains_.id[wc.candidates.grain[k]]));
+  }
+  coordination_.assign(grains_.size(), 0);
+  pairs_valid_ = true;
+  ++stats_.rebuilds;
+  stats_.pairs = pairs_.size();
+  stats_.broadphase_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void Simulation::compute_forces() {
+  const std::size_t np = pairs_.size();
+  const double dt = settings_.dt;
+  const ContactLaw law = settings_.grain_law;
+  const Vec3* x = grains_.position.data();
+  const Vec3* v = grains_.velocity.data();
+  const Vec3* w = grains_.angular_velocity.data();
+  const double* r = grains_.radius.data();
+  const double* inv_m = grains_.inv_mass.data();
+
+  std::size_t touching = 0;
+#pragma omp parallel for schedule(static) reduction(+ : touching)
+  for (std::size_t p = 0; p < np; ++p) {
+    const auto [i, j] = pairs_.pair[p];
+    const Vec3 d = x[i] - x[j];
+    const double rsum = r[i] + r[j];
+    const double dist2 = d.squaredNorm();
+    if (dist2 >= rsum * rsum || dist2 == 0.0) {
+      pairs_.shear[p].setZero();
+      pairs_.force[p].setZero();
+      pairs_.torque_per_arm[p].setZero();
+      pairs_.touching[p] = 0;
+      continue;
+    }
+    const double dist = std::sqrt(dist2);
+    const Vec3 n = d / dist;
+    const ContactKinematics c{n, rsum - dist, contact_relative_velocity(v[i], w[i], r[i], v[j], w[j], r[j], n),
+                              1.0 / (inv_m[i] + inv_m[j])};
+    const ContactForce f = evaluate_contact(law, c, dt, pairs_.shear[p]);
+    pairs_.force[p] = f.force;
+    pairs_.torque_per_arm[p] = -n.cross(f.force - f.normal * n);
+    pairs_.touching[p] = 1;
+    ++touching;
+  }
+  stats_.touching = touching;
+
+  const std::size_t n = grains_.size();
+  const Vec3 gravity = settings_.gravity;
+  const double drag = settings_.drag;
+  Vec3* force = grains_.force.data();
+  Vec3* torque = grains_.torque.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t g = 0; g < n; ++g) {
+    Vec3 f = gravity / inv_m[g] - drag / inv_m[g] * v[g];
+    Vec3 t = Vec3::Zero();
+    unsigned c = 0;
+    for (std::uint32_t p = pairs_.first_as_i[g]; p < pairs_.first_as_i[g + 1]; ++p) {
+      f += pairs_.force[p];
+      t += pairs_.torque_per_arm[p];
+      c += pairs_.touching[p];
+    }
+    for (std::uint32_t q = pairs_.as_j_offset[g]; q < pairs_.as_j_offset[g + 1]; ++q) {
+      const std::uint32_t p = pairs_.as_j_pair[q];
+      f -= pairs_.force[p];
+      t += pairs_.torque_per_arm[p];
+      c += pairs_.touching[p];
+    }
+    force[g] = f;
+    torque[g] = r[g] * t;
+    coordination_[g] = static_cast<std::uint16_t>(c);
+  }
+
+  const ContactLaw wlaw = settings_.wall_law;
+  std::size_t wall_touching = 0;
+  for (std::size_t wi = 0; wi < walls_.size(); ++wi) {
+    auto& wc = wall_contacts_[wi];
+    walls_[wi]->find_touches(grains_.position, grains_.radius, wc.candidates, wc.touches, wc.count);
+    const std::size_t nc = wc.candidates.grain.size();
+#pragma omp parallel for schedule(static) reduction(+ : wall_touching)
+    for (std::size_t k = 0; k < nc; ++k) {
+      const std::uint32_t g = wc.candidates.grain[k];
+      // Springs of touches that ended are released.
+      for (int t = wc.count[k]; t < kMaxWallTouches; ++t) wc.shear[k * kMaxWallTouches + t].setZero();
+      for (int t = 0; t < wc.count[k]; ++t) {
+        const WallTouch& touch = wc.touches[k * kMaxWallTouches + t];
+        const ContactKinematics c{touch.normal, touch.overlap,
+                                  contact_relative_velocity(v[g], w[g], r[g], Vec3::Zero(), Vec3::Zero(), 0.0,
+                                                            touch.normal),
+                                  1.0 / inv_m[g]};
+        const ContactForce f = evaluate_contact(wlaw, c, dt, wc.shear[k * kMaxWallTouches + t]);
+        force[g] += f.force;
+        torque[g] -= r[g] * touch.normal.cross(f.force - f.normal * touch.normal);
+        ++wall_touching;
+      }
+    }
+  }
+  stats_.wall_touching = wall_touching;
+}
+
+void Simulation::step() {
+  if (!pairs_valid_) {
+    rebuild_pairs();
+    compute_forces();
+  }
+  const double half = 0.5 * settings_.dt;
+  const double dt = settings_.dt;
+  const std::size_t n = grains_.size();
+  Vec3* x = grains_.position.data();
+  Vec3* v = grains_.velocity.data();
+  Vec3* w = grains_.angular_velocity.data();
+  const Vec3* f = grains_.force.data();
+  const Vec3* t = grains_.torque.data();
+  const double* inv_m = grains_.inv_mass.data();
+  const double* inv_i = grains_.inv_inertia.data();
+  const Vec3* ref = neighbors_.reference().data();
+
+  // The first kick is fused with the drift and the displacement check: one pass over the grains.
+  double max_disp2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : max_disp2)
+  for (std::size_t g = 0; g < n; ++g) {
+    v[g] += half * inv_m[g] * f[g];
+    w[g] += half * inv_i[g] * t[g];
+    x[g] += dt * v[g];
+    max_disp2 = std::max(max_disp2, (x[g] - ref[g]).squaredNorm());
+  }
+  const double half_skin = 0.5 * neighbors_.skin();
+  if (max_disp2 > half_skin * half_skin) rebuild_pairs();
+
+  compute_forces();
+  kick(half);
+  time_ += dt;
+  ++step_count_;
+}
+
+void Simulation::kick(double h) {
+  // Re-read the arrays: a rebuild may have re-ordered (reallocated) or shrunk them.
+  const std::size_t n = grains_.size();
+  Vec3* v = grains_.velocity.data();
+  Vec3* w = grains_.angular_velocity.data();
+  const Vec3* f = grains_.force.data();
+  const Vec3* t = grains_.torque.data();
+  const double* inv_m = grains_.inv_mass.data();
+  const double* inv_i = grains_.inv_inertia.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t g = 0; g < n; ++g) {
+    v[g] += h * inv_m[g] * f[g];
+    w[g] += h * inv_i[g] * t[g];
+  }
+}
+
+void Simulation::advance(std::uint64_t steps) {
+  for (std::uint64_t s = 0; s < steps; ++s) step();
+}
+
+}  // namespace hf
