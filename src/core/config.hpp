@@ -22,6 +22,7 @@ struct ConfigKey {
   std::string help;
   double min = 0, max = 0;          // Real/Integer: accepted closed range
   bool min_open = false;            // Real: (min, ...] instead of [min, ...]
+  bool max_open = false;            // Real: [..., max) instead of [..., max] (added: angle, damping_ratio)
   std::vector<std::string> choices; // Choice
 };
 
