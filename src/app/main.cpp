@@ -1,8 +1,10 @@
 #include <cstring>
+#include <exception>
 #include <iostream>
 #include <string_view>
 
 #include "app/commands.hpp"
+#include "broadphase/bullet_self_check.hpp"
 #include "core/version.hpp"
 
 namespace {
@@ -40,6 +42,12 @@ int main(int argc, char** argv) {
   if (name == "--version") {
     std::cout << hf::version() << '\n';
     return 0;
+  }
+  try {
+    hf::check_bullet_precision();
+  } catch (const std::exception& e) {
+    std::cerr << "hopperflow: " << e.what() << '\n';
+    return 3;
   }
   for (const auto& c : kCommands)
     if (name == c.name) return c.main(argc - 1, argv + 1);

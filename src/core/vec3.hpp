@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
 
 namespace hf {
 // Eigen's Vector3d is 24 bytes with no alignment requirement, so it packs
