@@ -1,0 +1,222 @@
+#include "io/h5.hpp"
+
+#include <cstring>
+
+namespace hf::h5 {
+
+void quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+namespace {
+herr_t innermost(unsigned n, const H5E_error2_t* e, void* out) {
+  if (n == 0 && e->desc) *static_cast<std::string*>(out) = e->desc;
+  return 0;
+}
+}  // namespace
+
+void fail(const std::string& file, const std::string& what) {
+  std::string detail;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, innermost, &detail);
+  H5Eclear2(H5E_DEFAULT);
+  throw IoError(file + ": " + what + (detail.empty() ? "" : ": " + detail));
+}
+
+hid_t check(hid_t v, const std::string& file, const std::string& what) {
+  if (v < 0) fail(file, what);
+  return v;
+}
+
+bool exists(hid_t loc, const std::string& path) {
+  // H5Lexists fails on a missing intermediate component, so walk the components.
+  std::string partial;
+  std::size_t start = 0;
+  if (!path.empty() && path[0] == '/') partial = "/", start = 1;
+  while (start <= path.size()) {
+    const auto slash = path.find('/', start);
+    const std::string part = path.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
+    if (!part.empty()) {
+      partial += (partial.empty() || partial.back() == '/' ? "" : "/") + part;
+      if (H5Lexists(loc, partial.c_str(), H5P_DEFAULT) <= 0) {
+        H5Eclear2(H5E_DEFAULT);
+        return false;
+      }
+    }
+    if (slash == std::string::npos) break;
+    start = slash + 1;
+  }
+  return true;
+}
+
+Id open_group(hid_t loc, const std::string& name, const std::string& file) {
+  return Id(check(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), file, "opening group " + name), H5Gclose);
+}
+
+Id create_group(hid_t loc, const std::string& name, const std::string& file) {
+  return Id(check(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), file, "creating group " + name),
+            H5Gclose);
+}
+
+Id open_dataset(hid_t loc, const std::string& name, const std::string& file) {
+  return Id(check(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), file, "opening dataset " + name), H5Dclose);
+}
+
+void write_string_attr(hid_t obj, const std::string& name, const std::string& value, const std::string& file) {
+  Id type(check(H5Tcopy(H5T_C_S1), file, "string type"), H5Tclose);
+  H5Tset_size(type, H5T_VARIABLE);
+  H5Tset_cset(type, H5T_CSET_UTF8);
+  Id space(check(H5Screate(H5S_SCALAR), file, "scalar space"), H5Sclose);
+  if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
+  Id attr(check(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), file, "creating attribute " + name),
+          H5Aclose);
+  const char* p = value.c_str();
+  if (H5Awrite(attr, type, &p) < 0) fail(file, "writing attribute " + name);
+}
+
+namespace {
+std::string read_string_attr_id(hid_t attr, const std::string& name, const std::string& file) {
+  Id ftype(check(H5Aget_type(attr), file, "type of attribute " + name), H5Tclose);
+  if (H5Tget_class(ftype) != H5T_STRING) throw IoError(file + ": attribute " + name + " is not a string");
+  Id mtype(check(H5Tcopy(H5T_C_S1), file, "string type"), H5Tclose);
+  if (H5Tis_variable_str(ftype) > 0) {
+    H5Tset_size(mtype, H5T_VARIABLE);
+    char* p = nullptr;
+    if (H5Aread(attr, mtype, &p) < 0) fail(file, "reading attribute " + name);
+    std::string s = p ? p : "";
+    H5free_memory(p);
+    return s;
+  }
+  const std::size_t size = H5Tget_size(ftype);
+  H5Tset_size(mtype, size + 1);
+  std::string buf(size + 1, '\0');
+  if (H5Aread(attr, mtype, buf.data()) < 0) fail(file, "reading attribute " + name);
+  return std::string(buf.c_str());
+}
+}  // namespace
+
+std::string read_string_attr(hid_t obj, const std::string& name, const std::string& file) {
+  Id attr(check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), file, "opening attribute " + name), H5Aclose);
+  return read_string_attr_id(attr, name, file);
+}
+
+namespace {
+template <class T>
+void write_scalar_attr(hid_t obj, const std::string& name, hid_t file_type, hid_t mem_type, T value,
+                       const std::string& file) {
+  Id space(check(H5Screate(H5S_SCALAR), file, "scalar space"), H5Sclose);
+  if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
+  Id attr(check(H5Acreate2(obj, name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT), file,
+                "creating attribute " + name),
+          H5Aclose);
+  if (H5Awrite(attr, mem_type, &value) < 0) fail(file, "writing attribute " + name);
+}
+template <class T>
+T read_scalar_attr(hid_t obj, const std::string& name, hid_t mem_type, const std::string& file) {
+  Id attr(check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), file, "opening attribute " + name), H5Aclose);
+  T value{};
+  if (H5Aread(attr, mem_type, &value) < 0) fail(file, "reading attribute " + name);
+  return value;
+}
+}  // namespace
+
+void write_double_attr(hid_t obj, const std::string& name, double value, const std::string& file) {
+  write_scalar_attr(obj, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, value, file);
+}
+double read_double_attr(hid_t obj, const std::string& name, const std::string& file) {
+  return read_scalar_attr<double>(obj, name, H5T_NATIVE_DOUBLE, file);
+}
+void write_u64_attr(hid_t obj, const std::string& name, std::uint64_t value, const std::string& file) {
+  write_scalar_attr(obj, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, value, file);
+}
+std::uint64_t read_u64_attr(hid_t obj, const std::string& name, const std::string& file) {
+  return read_scalar_attr<std::uint64_t>(obj, name, H5T_NATIVE_UINT64, file);
+}
+
+namespace {
+struct AttrWalk {
+  std::map<std::string, std::string>* out;
+  const std::string* file;
+  std::string error;
+};
+herr_t collect_attr(hid_t obj, const char* name, const H5A_info_t*, void* data) {
+  auto* w = static_cast<AttrWalk*>(data);
+  try {
+    Id attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
+    if (!attr.valid()) return -1;
+    Id type(H5Aget_type(attr), H5Tclose);
+    if (H5Tget_class(type) == H5T_STRING) (*w->out)[name] = read_string_attr_id(attr, name, *w->file);
+  } catch (const IoError& e) {
+    w->error = e.what();
+    return -1;
+  }
+  return 0;
+}
+}  // namespace
+
+std::map<std::string, std::string> read_all_string_attrs(hid_t obj, const std::string& file) {
+  std::map<std::string, std::string> out;
+  AttrWalk w{&out, &file, {}};
+  hsize_t idx = 0;
+  if (H5Aiterate2(obj, H5_INDEX_NAME, H5_ITER_INC, &idx, collect_attr, &w) < 0) {
+    if (!w.error.empty()) throw IoError(w.error);
+    fail(file, "reading attributes");
+  }
+  return out;
+}
+
+void write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type, std::size_t n,
+                   std::size_t cols, const void* data, const std::string& file) {
+  const hsize_t dims[2] = {n, cols};
+  Id space(check(H5Screate_simple(cols ? 2 : 1, dims, nullptr), file, "dataspace of " + name), H5Sclose);
+  Id ds(check(H5Dcreate2(loc, name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), file,
+              "creating dataset " + name),
+        H5Dclose);
+  if (n > 0 && H5Dwrite(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) fail(file, "writing dataset " + name);
+}
+
+std::vector<hsize_t> dataset_dims(hid_t loc, const std::string& name, const std::string& file) {
+  Id ds = open_dataset(loc, name, file);
+  Id space(check(H5Dget_space(ds), file, "dataspace of " + name), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  if (rank < 0) fail(file, "rank of " + name);
+  std::vector<hsize_t> dims(rank);
+  H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+  return dims;
+}
+
+void read_dataset(hid_t loc, const std::string& name, hid_t mem_type, void* out, const std::string& file) {
+  Id ds = open_dataset(loc, name, file);
+  if (H5Dread(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0) fail(file, "reading dataset " + name);
+}
+
+std::vector<double> read_doubles(hid_t loc, const std::string& name, const std::string& file) {
+  const auto dims = dataset_dims(loc, name, file);
+  hsize_t n = 1;
+  for (hsize_t d : dims) n *= d;
+  std::vector<double> out(n);
+  if (n) read_dataset(loc, name, H5T_NATIVE_DOUBLE, out.data(), file);
+  return out;
+}
+
+std::vector<Vec3> read_vec3s(hid_t loc, const std::string& name, const std::string& file) {
+  const auto dims = dataset_dims(loc, name, file);
+  if (dims.size() != 2 || dims[1] != 3) throw IoError(file + ": dataset " + name + " is not of shape [n, 3]");
+  static_assert(sizeof(Vec3) == 3 * sizeof(double));
+  std::vector<Vec3> out(dims[0]);
+  if (!out.empty()) read_dataset(loc, name, H5T_NATIVE_DOUBLE, out.data(), file);
+  return out;
+}
+
+namespace {
+herr_t collect_name(hid_t, const char* name, const H5L_info_t*, void* out) {
+  static_cast<std::vector<std::string>*>(out)->push_back(name);
+  return 0;
+}
+}  // namespace
+
+std::vector<std::string> child_names(hid_t group, const std::string& file) {
+  std::vector<std::string> names;
+  hsize_t idx = 0;
+  if (H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, &idx, collect_name, &names) < 0) fail(file, "listing group");
+  return names;
+}
+
+}  // namespace hf::h5

@@ -1,0 +1,91 @@
+#pragma once
+// Thin RAII layer over the HDF5 C API shared by the run file and the checkpoint.
+// Every failure throws hf::IoError with the file name, what was being done and the
+// innermost message of HDF5's error stack (HDF5's own printing is switched off:
+// library code never prints).
+#include <hdf5.h>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/vec3.hpp"
+#include "io/io_error.hpp"
+
+namespace hf::h5 {
+
+class Id {
+ public:
+  Id() = default;
+  Id(hid_t id, herr_t (*closer)(hid_t)) : id_(id), close_(closer) {}
+  Id(Id&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = H5I_INVALID_HID; }
+  Id& operator=(Id&& o) noexcept {
+    if (this != &o) {
+      reset();
+      id_ = o.id_;
+      close_ = o.close_;
+      o.id_ = H5I_INVALID_HID;
+    }
+    return *this;
+  }
+  Id(const Id&) = delete;
+  Id& operator=(const Id&) = delete;
+  ~Id() { reset(); }
+  void reset() {
+    if (id_ >= 0 && close_) close_(id_);
+    id_ = H5I_INVALID_HID;
+  }
+  hid_t get() const { return id_; }
+  operator hid_t() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+
+ private:
+  hid_t id_ = H5I_INVALID_HID;
+  herr_t (*close_)(hid_t) = nullptr;
+};
+
+// Silences HDF5's automatic error printing for this thread (idempotent).
+void quiet();
+// Throws IoError("<file>: <what>: <HDF5's innermost message>").
+[[noreturn]] void fail(const std::string& file, const std::string& what);
+// Returns v, or throws when v < 0.
+hid_t check(hid_t v, const std::string& file, const std::string& what);
+
+bool exists(hid_t loc, const std::string& path);  // every component of path exists
+Id open_group(hid_t loc, const std::string& name, const std::string& file);
+Id create_group(hid_t loc, const std::string& name, const std::string& file);
+Id open_dataset(hid_t loc, const std::string& name, const std::string& file);
+
+// Attributes: scalar strings are variable-length UTF-8; both kinds are read.
+void write_string_attr(hid_t obj, const std::string& name, const std::string& value, const std::string& file);
+std::string read_string_attr(hid_t obj, const std::string& name, const std::string& file);
+void write_double_attr(hid_t obj, const std::string& name, double value, const std::string& file);
+double read_double_attr(hid_t obj, const std::string& name, const std::string& file);
+void write_u64_attr(hid_t obj, const std::string& name, std::uint64_t value, const std::string& file);
+std::uint64_t read_u64_attr(hid_t obj, const std::string& name, const std::string& file);
+std::map<std::string, std::string> read_all_string_attrs(hid_t obj, const std::string& file);
+
+// Contiguous datasets of shape [n] or [n, cols], written from memory of `mem_type`
+// into file type `file_type` (HDF5 converts, e.g. double -> float32).
+void write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type, std::size_t n,
+                   std::size_t cols, const void* data, const std::string& file);
+// Reads a whole dataset converting to mem_type; returns its dims; out must be sized by the caller
+// via the returned dims (two-pass) -- use the typed helpers below.
+std::vector<hsize_t> dataset_dims(hid_t loc, const std::string& name, const std::string& file);
+void read_dataset(hid_t loc, const std::string& name, hid_t mem_type, void* out, const std::string& file);
+
+std::vector<double> read_doubles(hid_t loc, const std::string& name, const std::string& file);
+std::vector<Vec3> read_vec3s(hid_t loc, const std::string& name, const std::string& file);
+template <class T>
+std::vector<T> read_ints(hid_t loc, const std::string& name, hid_t mem_type, const std::string& file) {
+  const auto dims = dataset_dims(loc, name, file);
+  std::vector<T> out(dims.empty() ? 0 : dims[0]);
+  if (!out.empty()) read_dataset(loc, name, mem_type, out.data(), file);
+  return out;
+}
+
+// Names of the links directly in a group, in name order.
+std::vector<std::string> child_names(hid_t group, const std::string& file);
+
+}  // namespace hf::h5
