@@ -1,0 +1,23 @@
+#pragma once
+#include <cstdint>
+#include <vector>
+
+namespace hf::analysis {
+
+// One output frame's grains as structure of arrays (the analysis only needs these fields).
+struct Frame {
+  double time = 0;
+  std::vector<std::uint32_t> id;
+  std::vector<double> x, y, z;
+  std::vector<double> vx, vy, vz;
+  std::vector<double> coordination;  // grain-grain contacts
+  std::vector<double> volume;        // pi d^3 / 6 from /grains/diameter[id]
+
+  std::size_t size() const { return x.size(); }
+  void resize(std::size_t n) {
+    id.resize(n);
+    for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &coordination, &volume}) v->resize(n);
+  }
+};
+
+}  // namespace hf::analysis

@@ -1,0 +1,257 @@
+#include "hdf5_util.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace hf::analysis {
+namespace {
+
+// HDF5 prints its own error stack by default; library code never prints, so errors become exceptions.
+void silence_hdf5() {
+  static const bool done = [] {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    return true;
+  }();
+  (void)done;
+}
+
+void check(herr_t status, const std::string& what) {
+  if (status < 0) throw FileError("HDF5 error: " + what);
+}
+
+std::string format_number(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+H5Id::H5Id(hid_t id, Closer closer, const std::string& what) : id_(id), closer_(closer) {
+  if (id < 0) throw FileError("HDF5 error: " + what);
+}
+
+H5Id& H5Id::operator=(H5Id&& o) noexcept {
+  if (this != &o) {
+    reset();
+    id_ = o.id_;
+    closer_ = o.closer_;
+    o.id_ = -1;
+  }
+  return *this;
+}
+
+void H5Id::reset() {
+  if (id_ >= 0 && closer_) closer_(id_);
+  id_ = -1;
+}
+
+H5Id open_file_read(const std::string& path) {
+  silence_hdf5();
+  return H5Id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "cannot open '" + path + "' as HDF5");
+}
+
+H5Id create_file(const std::string& path) {
+  silence_hdf5();
+  return H5Id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+              "cannot create '" + path + "'");
+}
+
+H5Id open_group(hid_t loc, const std::string& name) {
+  return H5Id(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), H5Gclose, "missing group '" + name + "'");
+}
+
+H5Id create_group(hid_t loc, const std::string& name) {
+  return H5Id(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+              "cannot create group '" + name + "'");
+}
+
+bool link_exists(hid_t loc, const std::string& path) {
+  // Walk the path so that a missing intermediate group is "absent", not an error.
+  std::string partial;
+  std::istringstream is(path);
+  std::string part;
+  while (std::getline(is, part, '/')) {
+    if (part.empty()) {
+      partial = "/";
+      continue;
+    }
+    partial += (partial.empty() || partial.back() == '/') ? part : "/" + part;
+    if (H5Lexists(loc, partial.c_str(), H5P_DEFAULT) <= 0) return false;
+  }
+  return true;
+}
+
+namespace {
+herr_t collect_attribute(hid_t obj, const char* name, const H5A_info_t*, void* out) {
+  auto& map = *static_cast<std::map<std::string, std::string>*>(out);
+  hid_t attr = H5Aopen(obj, name, H5P_DEFAULT);
+  if (attr < 0) return -1;
+  hid_t type = H5Aget_type(attr);
+  hid_t space = H5Aget_space(attr);
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
+  std::string value;
+  const H5T_class_t cls = H5Tget_class(type);
+  if (cls == H5T_STRING) {
+    if (H5Tis_variable_str(type) > 0) {
+      hid_t mem = H5Tcopy(H5T_C_S1);
+      H5Tset_size(mem, H5T_VARIABLE);
+      char* s = nullptr;
+      if (n == 1 && H5Aread(attr, mem, &s) >= 0 && s) {
+        value = s;
+        H5free_memory(s);
+      }
+      H5Tclose(mem);
+    } else {
+      const size_t size = H5Tget_size(type);
+      std::string buf(size * std::max<hssize_t>(n, 1), '\0');
+      hid_t mem = H5Tcopy(H5T_C_S1);
+      H5Tset_size(mem, size);
+      if (H5Aread(attr, mem, buf.data()) >= 0) value = buf.substr(0, size);
+      H5Tclose(mem);
+      value = value.substr(0, value.find('\0'));
+    }
+  } else if (cls == H5T_INTEGER || cls == H5T_FLOAT) {
+    std::vector<double> v(std::max<hssize_t>(n, 1));
+    if (H5Aread(attr, H5T_NATIVE_DOUBLE, v.data()) >= 0) {
+      for (size_t i = 0; i < v.size(); ++i) value += (i ? " " : "") + format_number(v[i]);
+    }
+  }
+  H5Sclose(space);
+  H5Tclose(type);
+  H5Aclose(attr);
+  map[name] = value;
+  return 0;
+}
+}  // namespace
+
+std::map<std::string, std::string> read_attributes_as_text(hid_t obj) {
+  std::map<std::string, std::string> out;
+  hsize_t idx = 0;
+  check(H5Aiterate2(obj, H5_INDEX_NAME, H5_ITER_INC, &idx, collect_attribute, &out), "reading attributes");
+  return out;
+}
+
+void write_string_attribute(hid_t obj, const std::string& name, const std::string& value, bool variable_length) {
+  H5Id type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
+  if (variable_length) {
+    check(H5Tset_size(type, H5T_VARIABLE), "string type");
+  } else {
+    check(H5Tset_size(type, std::max<size_t>(value.size(), 1)), "string type");
+    H5Tset_strpad(type, H5T_STR_NULLPAD);
+  }
+  H5Id space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
+  H5Id attr(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+            "cannot create attribute '" + name + "'");
+  if (variable_length) {
+    const char* s = value.c_str();
+    check(H5Awrite(attr, type, &s), "writing attribute '" + name + "'");
+  } else {
+    std::string padded = value.empty() ? std::string(1, '\0') : value;
+    check(H5Awrite(attr, type, padded.data()), "writing attribute '" + name + "'");
+  }
+}
+
+void write_double_attribute(hid_t obj, const std::string& name, double value) {
+  H5Id space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
+  H5Id attr(H5Acreate2(obj, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+            "cannot create attribute '" + name + "'");
+  check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &value), "writing attribute '" + name + "'");
+}
+
+double read_double_attribute(hid_t obj, const std::string& name) {
+  H5Id attr(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose, "missing attribute '" + name + "'");
+  double v = 0;
+  check(H5Aread(attr, H5T_NATIVE_DOUBLE, &v), "reading attribute '" + name + "'");
+  return v;
+}
+
+std::vector<hsize_t> dataset_dims(hid_t loc, const std::string& name) {
+  H5Id ds(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose, "missing dataset '" + name + "'");
+  H5Id space(H5Dget_space(ds), H5Sclose, "dataspace of '" + name + "'");
+  const int rank = H5Sget_simple_extent_ndims(space);
+  std::vector<hsize_t> dims(std::max(rank, 0));
+  if (rank > 0) H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+  return dims;
+}
+
+namespace {
+template <class T>
+std::vector<T> read_all(hid_t loc, const std::string& name, hid_t memtype) {
+  H5Id ds(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose, "missing dataset '" + name + "'");
+  H5Id space(H5Dget_space(ds), H5Sclose, "dataspace of '" + name + "'");
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
+  std::vector<T> out(std::max<hssize_t>(n, 0));
+  if (n > 0) check(H5Dread(ds, memtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "reading '" + name + "'");
+  return out;
+}
+
+template <class T>
+void write_all(hid_t loc, const std::string& name, const T* data, const std::vector<hsize_t>& dims,
+               hid_t filetype, hid_t memtype) {
+  H5Id space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose, "dataspace");
+  hsize_t total = 1;
+  for (auto d : dims) total *= d;
+  H5Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
+  // Large maps are chunked and deflated: analysis.h5 holds space-time diagrams of millions of values.
+  if (total > (1u << 16) && !dims.empty()) {
+    std::vector<hsize_t> chunk(dims);
+    hsize_t size = total;
+    for (size_t i = 0; i < chunk.size() && size > (1u << 16); ++i) {
+      while (chunk[i] > 1 && size > (1u << 16)) {
+        size /= chunk[i];
+        chunk[i] = (chunk[i] + 1) / 2;
+        size *= chunk[i];
+      }
+    }
+    H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data());
+    H5Pset_shuffle(dcpl);
+    H5Pset_deflate(dcpl, 1);
+  }
+  H5Id ds(H5Dcreate2(loc, name.c_str(), filetype, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
+          "cannot create dataset '" + name + "'");
+  if (total > 0) check(H5Dwrite(ds, memtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "writing '" + name + "'");
+}
+}  // namespace
+
+std::vector<double> read_doubles(hid_t loc, const std::string& name) {
+  return read_all<double>(loc, name, H5T_NATIVE_DOUBLE);
+}
+
+std::vector<std::uint32_t> read_uint32(hid_t loc, const std::string& name) {
+  return read_all<std::uint32_t>(loc, name, H5T_NATIVE_UINT32);
+}
+
+void write_doubles(hid_t loc, const std::string& name, const std::vector<double>& data,
+                   const std::vector<hsize_t>& dims, bool as_float) {
+  hsize_t total = 1;
+  for (auto d : dims) total *= d;
+  if (total != data.size()) throw FileError("internal: shape of '" + name + "' does not match its data");
+  write_all(loc, name, data.data(), dims, as_float ? H5T_IEEE_F32LE : H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE);
+}
+
+void write_uint32(hid_t loc, const std::string& name, const std::vector<std::uint32_t>& data) {
+  write_all(loc, name, data.data(), {data.size()}, H5T_STD_U32LE, H5T_NATIVE_UINT32);
+}
+
+void write_uint16(hid_t loc, const std::string& name, const std::vector<std::uint16_t>& data) {
+  write_all(loc, name, data.data(), {data.size()}, H5T_STD_U16LE, H5T_NATIVE_UINT16);
+}
+
+namespace {
+herr_t collect_name(hid_t, const char* name, const H5L_info_t*, void* out) {
+  static_cast<std::vector<std::string>*>(out)->push_back(name);
+  return 0;
+}
+}  // namespace
+
+std::vector<std::string> child_names(hid_t group) {
+  std::vector<std::string> names;
+  hsize_t idx = 0;
+  check(H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, &idx, collect_name, &names), "listing group");
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+}  // namespace hf::analysis

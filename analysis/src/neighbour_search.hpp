@@ -1,0 +1,68 @@
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "frame.hpp"
+
+namespace hf::analysis {
+
+// The grain fields the Eulerian transfer uses, in the order of a neighbour structure, so that a
+// query walks contiguous memory.
+struct SortedGrains {
+  std::vector<double> x, y, z, vx, vy, vz, coordination, volume;
+  std::size_t size() const { return x.size(); }
+  void resize(std::size_t n);
+  void copy_from(const Frame& f, std::size_t dst, std::size_t src);
+};
+
+// Uniform cell list over one frame (cells indexed x fastest), rebuilt per frame. A query visits the
+// cells of the sphere's bounding box as one contiguous span of grains per (y, z) row of cells.
+class CellList {
+ public:
+  void build(const Frame& frame, double cell_size);
+  const SortedGrains& grains() const { return grains_; }
+
+  template <class F>
+  void for_each_span(double px, double py, double pz, double radius, F&& visit) const {
+    if (grains_.size() == 0) return;
+    const int x0 = clamp_x(cell_coord(px - radius, ox_)), x1 = clamp_x(cell_coord(px + radius, ox_));
+    const int y0 = clamp(cell_coord(py - radius, oy_), ny_), y1 = clamp(cell_coord(py + radius, oy_), ny_);
+    const int z0 = clamp(cell_coord(pz - radius, oz_), nz_), z1 = clamp(cell_coord(pz + radius, oz_), nz_);
+    if (x0 > x1 || y0 > y1 || z0 > z1) return;
+    for (int iz = z0; iz <= z1; ++iz)
+      for (int iy = y0; iy <= y1; ++iy) {
+        const std::size_t row = static_cast<std::size_t>(nx_) * (iy + static_cast<std::size_t>(ny_) * iz);
+        const std::uint32_t b = start_[row + x0], e = start_[row + x1 + 1];
+        if (b < e) visit(b, e);
+      }
+  }
+
+ private:
+  int cell_coord(double v, double origin) const { return static_cast<int>(std::floor((v - origin) * inv_cell_)); }
+  int clamp_x(int c) const { return c < 0 ? 0 : (c >= nx_ ? nx_ - 1 : c); }
+  static int clamp(int c, int n) { return c < 0 ? 0 : (c >= n ? n - 1 : c); }
+
+  SortedGrains grains_;
+  std::vector<std::uint32_t> start_;  // prefix offsets, one per cell plus one
+  double ox_ = 0, oy_ = 0, oz_ = 0, inv_cell_ = 1;
+  int nx_ = 0, ny_ = 0, nz_ = 0;
+};
+
+// The grains within `radius` of the z axis, sorted by z: a point on the axis sees one span.
+class AxisColumn {
+ public:
+  void build(const Frame& frame, double radius);
+  const SortedGrains& grains() const { return grains_; }
+  template <class F>
+  void for_each_span(double z, double half_height, F&& visit) const {
+    const auto b = lower(z - half_height), e = lower(z + half_height);
+    if (b < e) visit(static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(e));
+  }
+
+ private:
+  std::size_t lower(double z) const;
+  SortedGrains grains_;
+};
+
+}  // namespace hf::analysis

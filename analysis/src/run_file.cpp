@@ -1,0 +1,97 @@
+#include "run_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace hf::analysis {
+
+RunFile::RunFile(const std::string& path) : path_(path), file_(open_file_read(path)) {
+  if (!link_exists(file_, "/config")) throw FileError(path + ": missing group /config");
+  {
+    H5Id cfg = open_group(file_, "/config");
+    config_ = read_attributes_as_text(cfg);
+  }
+  if (!link_exists(file_, "/grains/diameter")) throw FileError(path + ": missing dataset /grains/diameter");
+  diameters_ = read_doubles(file_, "/grains/diameter");
+  if (link_exists(file_, "/frames")) {
+    H5Id frames = open_group(file_, "/frames");
+    for (const auto& name : child_names(frames)) {
+      H5Id g = open_group(frames, name);
+      frames_.push_back({name, read_double_attribute(g, "time")});
+    }
+  }
+  std::stable_sort(frames_.begin(), frames_.end(), [](const FrameInfo& a, const FrameInfo& b) { return a.time < b.time; });
+}
+
+const std::string& RunFile::config_text(const std::string& key) const {
+  auto it = config_.find(key);
+  if (it == config_.end()) throw FileError(path_ + ": /config has no attribute '" + key + "'");
+  return it->second;
+}
+
+double RunFile::config_real(const std::string& key) const {
+  const std::string& text = config_text(key);
+  try {
+    size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (text.find_first_not_of(" \t", used) != std::string::npos) throw std::invalid_argument(text);
+    return v;
+  } catch (const std::exception&) {
+    throw FileError(path_ + ": /config attribute '" + key + "' = '" + text + "' is not a number");
+  }
+}
+
+double RunFile::config_real(const std::string& key, double fallback) const {
+  return config_.count(key) ? config_real(key) : fallback;
+}
+
+double RunFile::total_grain_mass() const {
+  double m = 0;
+  for (double d : diameters_) m += std::numbers::pi / 6 * d * d * d;
+  return m;
+}
+
+DischargeRecord RunFile::discharge() const {
+  DischargeRecord r;
+  if (!link_exists(file_, "/discharge/time")) return r;
+  r.time = read_doubles(file_, "/discharge/time");
+  if (link_exists(file_, "/discharge/grains_passed")) r.grains_passed = read_doubles(file_, "/discharge/grains_passed");
+  if (link_exists(file_, "/discharge/mass_passed")) r.mass_passed = read_doubles(file_, "/discharge/mass_passed");
+  if (r.mass_passed.size() != r.time.size())
+    throw FileError(path_ + ": /discharge/mass_passed and /discharge/time differ in length");
+  return r;
+}
+
+Frame RunFile::read_frame(std::size_t index) const {
+  const FrameInfo& info = frames_.at(index);
+  const std::string base = "/frames/" + info.name + "/";
+  Frame f;
+  f.time = info.time;
+  f.id = read_uint32(file_, base + "id");
+  const size_t n = f.id.size();
+  const auto pos = read_doubles(file_, base + "position");
+  const auto vel = read_doubles(file_, base + "velocity");
+  auto coord = read_doubles(file_, base + "coordination");
+  if (pos.size() != 3 * n || vel.size() != 3 * n || coord.size() != n)
+    throw FileError(path_ + ": frame " + info.name + " has datasets of inconsistent lengths");
+  f.resize(n);
+  f.coordination = std::move(coord);
+  for (size_t i = 0; i < n; ++i) {
+    f.x[i] = pos[3 * i];
+    f.y[i] = pos[3 * i + 1];
+    f.z[i] = pos[3 * i + 2];
+    f.vx[i] = vel[3 * i];
+    f.vy[i] = vel[3 * i + 1];
+    f.vz[i] = vel[3 * i + 2];
+    const std::uint32_t id = f.id[i];
+    if (id >= diameters_.size())
+      throw FileError(path_ + ": frame " + info.name + " holds grain id " + std::to_string(id) +
+                      " beyond /grains/diameter (" + std::to_string(diameters_.size()) + " grains)");
+    const double d = diameters_[id];
+    f.volume[i] = std::numbers::pi / 6 * d * d * d;
+  }
+  return f;
+}
+
+}  // namespace hf::analysis
