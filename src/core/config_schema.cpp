@@ -110,6 +110,7 @@ const std::vector<ConfigKey>& Config::schema() {
       real_key("output.checkpoint_interval", "1", 0, kInf, MinOpen, "simulated time between checkpoints"),
       choice_key("output.precision", "float32", {"float32", "float64"}, "floating-point type of the frame datasets"),
       int_key("run.threads", "2", 1, 256, "OpenMP threads"),
+      real_key("hopper.mesh_smooth_angle", "10", 0, 90, Closed, "mesh walls: touches of one grain whose normals differ by less than this (degrees) are one contact (facets of a smooth surface); sharper creases keep one per face"),
   };
   return table;
 }

@@ -1,0 +1,64 @@
+#include "walls/analytic_cone_wall.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace hf {
+
+AnalyticConeWall::AnalyticConeWall(std::string name, double outlet_radius, double angle_degrees, double z_top,
+                                   double z_bottom)
+    : name_(std::move(name)), r0_(outlet_radius), z0_(z_bottom), z1_(z_top) {
+  if (!(outlet_radius > 0)) throw std::invalid_argument("cone wall: outlet radius must be > 0");
+  if (!(angle_degrees > 0 && angle_degrees <= 90)) throw std::invalid_argument("cone wall: angle must be in (0, 90]");
+  if (!(z_top > z_bottom)) throw std::invalid_argument("cone wall: top must be above bottom");
+  // 90 degrees is a cylinder (exactly: tan(pi/2) in double is finite).
+  cot_ = angle_degrees == 90 ? 0.0 : 1.0 / std::tan(angle_degrees * std::numbers::pi / 180.0);
+  seg_r_ = (z1_ - z0_) * cot_;
+  seg_z_ = z1_ - z0_;
+  seg_len2_ = seg_r_ * seg_r_ + seg_z_ * seg_z_;
+}
+
+Vec3 AnalyticConeWall::closest_point(const Vec3& x) const {
+  const double rho = std::hypot(x.x(), x.y());
+  // On the axis every meridian is equally close; take +x (a grain there cannot touch the wall anyway).
+  const double cx = rho > 0 ? x.x() / rho : 1.0, cy = rho > 0 ? x.y() / rho : 0.0;
+  const double t = std::clamp(((rho - r0_) * seg_r_ + (x.z() - z0_) * seg_z_) / seg_len2_, 0.0, 1.0);
+  const double rc = r0_ + t * seg_r_, zc = z0_ + t * seg_z_;
+  return Vec3(rc * cx, rc * cy, zc);
+}
+
+void AnalyticConeWall::find_candidates(std::span<const Vec3> position, std::span<const double> radius, double pad,
+                                       WallCandidates& out) const {
+  out.clear();
+  for (std::size_t k = 0; k < position.size(); ++k) {
+    const double reach = radius[k] + pad;
+    if ((position[k] - closest_point(position[k])).squaredNorm() < reach * reach) {
+      out.grain.push_back(static_cast<std::uint32_t>(k));
+      out.piece_offset.push_back(0);
+    }
+  }
+}
+
+void AnalyticConeWall::find_touches(std::span<const Vec3> position, std::span<const double> radius,
+                                    const WallCandidates& c, std::vector<WallTouch>& touches,
+                                    std::vector<std::uint8_t>& count) const {
+  const std::size_t n = c.grain.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t g = c.grain[k];
+    const Vec3 d = position[g] - closest_point(position[g]);
+    const double dist2 = d.squaredNorm();
+    const double r = radius[g];
+    if (dist2 < r * r && dist2 > 0) {
+      const double dist = std::sqrt(dist2);
+      touches[k * kMaxWallTouches] = {d / dist, r - dist};
+      count[k] = 1;
+    } else {
+      count[k] = 0;
+    }
+  }
+}
+
+}  // namespace hf
