@@ -76,6 +76,7 @@ std::string read_string_attr_id(hid_t attr, const std::string& name, const std::
   Id ftype(check(H5Aget_type(attr), file, "type of attribute " + name), H5Tclose);
   if (H5Tget_class(ftype) != H5T_STRING) throw IoError(file + ": attribute " + name + " is not a string");
   Id mtype(check(H5Tcopy(H5T_C_S1), file, "string type"), H5Tclose);
+  H5Tset_cset(mtype, H5Tget_cset(ftype));  // HDF5 converts no character sets
   if (H5Tis_variable_str(ftype) > 0) {
     H5Tset_size(mtype, H5T_VARIABLE);
     char* p = nullptr;

@@ -1,0 +1,458 @@
+#include "io/run_file.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+
+#include "core/log.hpp"
+#include "core/version.hpp"
+#include "io/h5.hpp"
+#include "io/xdmf.hpp"
+
+namespace hf {
+namespace {
+
+constexpr hsize_t kDischargeBlock = 1024;   // records per write
+constexpr hsize_t kDischargeChunk = 16384;  // records per chunk: new chunks (index updates) are rare
+constexpr unsigned kFramesPerNode = 2048;   // entries of a symbol-table node of /frames
+constexpr std::size_t kFrameHeapBytes = 128 * 1024;  // name heap of /frames: 16384 names of 8 bytes
+const char* const kDischargeNames[3] = {"/discharge/time", "/discharge/grains_passed", "/discharge/mass_passed"};
+
+std::string frame_name(std::size_t index) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%06zu", index);
+  return buf;
+}
+
+// Metadata reaches the disk only in H5Fflush (see run_file.hpp).
+h5::Id file_access(const std::string& path) {
+  h5::Id fapl(h5::check(H5Pcreate(H5P_FILE_ACCESS), path, "file access list"), H5Pclose);
+  H5AC_cache_config_t mdc;
+  mdc.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+  if (H5Pget_mdc_config(fapl, &mdc) < 0) h5::fail(path, "reading metadata cache config");
+  mdc.evictions_enabled = false;
+  mdc.incr_mode = H5C_incr__off;
+  mdc.flash_incr_mode = H5C_flash_incr__off;
+  mdc.decr_mode = H5C_decr__off;
+  if (H5Pset_mdc_config(fapl, &mdc) < 0) h5::fail(path, "setting metadata cache config");
+  return fapl;
+}
+
+// Object timestamps off: the same run gives the same bytes.
+h5::Id untimed(hid_t cls, const std::string& path) {
+  h5::Id p(h5::check(H5Pcreate(cls), path, "property list"), H5Pclose);
+  H5Pset_obj_track_times(p, 0);
+  return p;
+}
+
+std::vector<double> diameters_of(const Particles& g) {
+  std::vector<double> d(g.next_id, std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0; i < g.size(); ++i) d.at(g.id[i]) = 2.0 * g.radius[i];
+  for (std::size_t k = 0; k < d.size(); ++k)
+    if (std::isnan(d[k]))
+      throw IoError("run file: grain id " + std::to_string(k) +
+                    " is not among the grains given for /grains/diameter; pass the diameters by id");
+  return d;
+}
+
+}  // namespace
+
+struct RunFileWriter::State {
+  std::string path;
+  std::string xdmf;
+  h5::Id file;
+  h5::Id frames;
+  h5::Id discharge[3];
+  hid_t float_type = H5T_IEEE_F32LE;
+  int float_bytes = 4;
+  std::size_t next_frame = 0;
+  double last_time = -std::numeric_limits<double>::infinity();
+  hsize_t discharge_len = 0;            // records in the file
+  std::vector<double> pending[3];       // records not yet written
+  std::vector<XdmfFrame> xdmf_frames;
+  // Gather buffers reused from frame to frame.
+  std::vector<double> dbuf;
+  std::vector<float> fbuf;
+  std::vector<std::uint32_t> ids;
+  std::vector<std::uint16_t> coord;
+  std::vector<std::size_t> order;
+
+  void set_precision(const std::string& p) {
+    float_bytes = p == "float64" ? 8 : 4;
+    float_type = p == "float64" ? H5T_IEEE_F64LE : H5T_IEEE_F32LE;
+  }
+  void write_pending();
+  void flush_all();
+  void require_open() const {
+    if (!file.valid()) throw IoError(path + ": run file already closed");
+  }
+};
+
+void RunFileWriter::State::write_pending() {
+  const hsize_t n = pending[0].size();
+  if (n == 0) return;
+  const hsize_t new_len = discharge_len + n;
+  for (int k = 0; k < 3; ++k) {
+    if (H5Dset_extent(discharge[k], &new_len) < 0) h5::fail(path, std::string("extending ") + kDischargeNames[k]);
+    h5::Id fspace(h5::check(H5Dget_space(discharge[k]), path, "dataspace"), H5Sclose);
+    H5Sselect_hyperslab(fspace, H5S_SELECT_SET, &discharge_len, nullptr, &n, nullptr);
+    h5::Id mspace(h5::check(H5Screate_simple(1, &n, nullptr), path, "dataspace"), H5Sclose);
+    if (H5Dwrite(discharge[k], H5T_NATIVE_DOUBLE, mspace, fspace, H5P_DEFAULT, pending[k].data()) < 0)
+      h5::fail(path, std::string("writing ") + kDischargeNames[k]);
+    pending[k].clear();
+  }
+  discharge_len = new_len;
+}
+
+void RunFileWriter::State::flush_all() {
+  write_pending();
+  if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) h5::fail(path, "flushing");
+}
+
+RunFileWriter::RunFileWriter(std::unique_ptr<State> s) : s_(std::move(s)) {}
+RunFileWriter::RunFileWriter(RunFileWriter&&) noexcept = default;
+RunFileWriter& RunFileWriter::operator=(RunFileWriter&&) noexcept = default;
+
+RunFileWriter::RunFileWriter(const std::string& path, const Config& config, const Particles& grains,
+                             const std::map<std::string, std::string>& provenance)
+    : RunFileWriter(path, config, diameters_of(grains), provenance) {}
+
+RunFileWriter::RunFileWriter(const std::string& path, const Config& config, const std::vector<double>& diameter_by_id,
+                             const std::map<std::string, std::string>& provenance)
+    : s_(std::make_unique<State>()) {
+  namespace fs = std::filesystem;
+  h5::quiet();
+  State& s = *s_;
+  s.path = path;
+  s.xdmf = xdmf_path_for(path);
+  if (fs::exists(path)) throw IoError(path + ": already exists; not overwritten (choose another output.file)");
+  if (fs::exists(s.xdmf)) throw IoError(s.xdmf + ": already exists; not overwritten (choose another output.file)");
+  s.set_precision(config.str("output.precision"));
+
+  // Built under a temporary name, then linked into place once complete and flushed.
+  const std::string tmp = path + ".tmp-" + std::to_string(getpid());
+  h5::Id fcpl(h5::check(H5Pcreate(H5P_FILE_CREATE), path, "file creation list"), H5Pclose);
+  if (H5Pset_file_space_strategy(fcpl, H5F_FSPACE_STRATEGY_NONE, 0, 1) < 0) h5::fail(path, "file space strategy");
+  // Symbol-table nodes of kFramesPerNode entries: adding a frame appends to one in place,
+  // and splits (whose writes can be torn by a kill) are rare.
+  if (H5Pset_sym_k(fcpl, 16, kFramesPerNode / 2) < 0) h5::fail(path, "symbol table node size");
+  h5::Id fapl = file_access(path);
+  s.file = h5::Id(h5::check(H5Fcreate(tmp.c_str(), H5F_ACC_EXCL, fcpl, fapl), tmp, "creating"), H5Fclose);
+  try {
+    const auto gcpl = untimed(H5P_GROUP_CREATE, path);
+    const auto dcpl = untimed(H5P_DATASET_CREATE, path);
+    {
+      h5::Id cfg(h5::check(H5Gcreate2(s.file, "/config", H5P_DEFAULT, gcpl, H5P_DEFAULT), path, "creating /config"),
+                 H5Gclose);
+      for (const auto& [k, v] : config.values()) h5::write_string_attr(cfg, k, v, path);
+      for (const auto& [k, v] : provenance) {
+        if (config.values().count(k) || k == "version" || k == "seed" || k == "threads")
+          throw IoError(path + ": provenance key '" + k + "' clashes with a /config attribute");
+        h5::write_string_attr(cfg, k, v, path);
+      }
+      h5::write_string_attr(cfg, "version", version(), path);
+      h5::write_string_attr(cfg, "seed", config.str("sample.seed"), path);
+      h5::write_string_attr(cfg, "threads", config.str("run.threads"), path);
+    }
+    {
+      h5::Id g(h5::check(H5Gcreate2(s.file, "/grains", H5P_DEFAULT, gcpl, H5P_DEFAULT), path, "creating /grains"),
+               H5Gclose);
+      const hsize_t n = diameter_by_id.size();
+      h5::Id space(h5::check(H5Screate_simple(1, &n, nullptr), path, "dataspace"), H5Sclose);
+      h5::Id ds(h5::check(H5Dcreate2(g, "diameter", H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), path,
+                          "creating /grains/diameter"),
+                H5Dclose);
+      if (n && H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, diameter_by_id.data()) < 0)
+        h5::fail(path, "writing /grains/diameter");
+    }
+    {
+      h5::Id g(h5::check(H5Gcreate2(s.file, "/discharge", H5P_DEFAULT, gcpl, H5P_DEFAULT), path, "creating /discharge"),
+               H5Gclose);
+      const hsize_t zero = 0, unlimited = H5S_UNLIMITED;
+      h5::Id space(h5::check(H5Screate_simple(1, &zero, &unlimited), path, "dataspace"), H5Sclose);
+      auto chunked = untimed(H5P_DATASET_CREATE, path);
+      H5Pset_chunk(chunked, 1, &kDischargeChunk);
+      for (int k = 0; k < 3; ++k)
+        s.discharge[k] = h5::Id(h5::check(H5Dcreate2(s.file, kDischargeNames[k], H5T_IEEE_F64LE, space, H5P_DEFAULT,
+                                                     chunked, H5P_DEFAULT),
+                                          path, std::string("creating ") + kDischargeNames[k]),
+                                H5Dclose);
+    }
+    {
+      // A name heap big enough for kFrameHeapBytes / 8 frames is never moved (see append_frame).
+      auto fgcpl = untimed(H5P_GROUP_CREATE, path);
+      H5Pset_local_heap_size_hint(fgcpl, kFrameHeapBytes);
+      s.frames = h5::Id(
+          h5::check(H5Gcreate2(s.file, "/frames", H5P_DEFAULT, fgcpl, H5P_DEFAULT), path, "creating /frames"), H5Gclose);
+    }
+    if (H5Fflush(s.file, H5F_SCOPE_GLOBAL) < 0) h5::fail(path, "flushing");
+    // link() refuses an existing target: no window in which another run's file is replaced.
+    if (::link(tmp.c_str(), path.c_str()) != 0)
+      throw IoError(path + ": cannot create (" + std::strerror(errno) + "); not overwritten");
+    ::unlink(tmp.c_str());
+    write_xdmf(s.xdmf, fs::path(path).filename().string(), s.xdmf_frames);
+  } catch (...) {
+    s.frames.reset();
+    for (auto& d : s.discharge) d.reset();
+    s.file.reset();
+    ::unlink(tmp.c_str());
+    throw;
+  }
+}
+
+RunFileWriter RunFileWriter::reopen_for_resume(const std::string& path, double time) {
+  h5::quiet();
+  auto s = std::make_unique<State>();
+  s->path = path;
+  s->xdmf = xdmf_path_for(path);
+  if (!std::filesystem::exists(path)) throw IoError(path + ": cannot resume: no such run file");
+  h5::Id fapl = file_access(path);
+  s->file = h5::Id(h5::check(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl), path, "opening for resume"), H5Fclose);
+  {
+    h5::Id cfg = h5::open_group(s->file, "/config", path);
+    s->set_precision(h5::read_string_attr(cfg, "output.precision", path));
+  }
+  s->frames = h5::open_group(s->file, "/frames", path);
+  bool any = false;
+  std::size_t last_kept = 0;
+  for (const auto& name : h5::child_names(s->frames, path)) {
+    bool keep = false;
+    double t = 0;
+    std::size_t grains = 0;
+    int bytes = s->float_bytes;
+    try {
+      h5::Id g = h5::open_group(s->frames, name, path);
+      t = h5::read_double_attr(g, "time", path);
+      grains = h5::dataset_dims(g, "id", path).at(0);
+      h5::Id ds = h5::open_dataset(g, "position", path);
+      h5::Id type(H5Dget_type(ds), H5Tclose);
+      bytes = static_cast<int>(H5Tget_size(type));
+      keep = t <= time;
+    } catch (const IoError& e) {
+      log_warning(path + ": frame " + name + " is damaged and is deleted (" + e.what() + ")");
+    }
+    if (!keep) {
+      if (H5Ldelete(s->frames, name.c_str(), H5P_DEFAULT) < 0) h5::fail(path, "deleting frame " + name);
+      continue;
+    }
+    const std::size_t index = std::stoul(name);
+    if (!any || index > last_kept) last_kept = index;
+    any = true;
+    s->last_time = std::max(s->last_time, t);
+    s->xdmf_frames.push_back({"/frames/" + name, t, grains, bytes});
+  }
+  s->next_frame = any ? last_kept + 1 : 0;
+
+  hsize_t len = std::numeric_limits<hsize_t>::max();
+  for (int k = 0; k < 3; ++k) {
+    s->discharge[k] = h5::open_dataset(s->file, kDischargeNames[k], path);
+    len = std::min<hsize_t>(len, h5::dataset_dims(s->file, kDischargeNames[k], path).at(0));
+  }
+  const auto times = h5::read_doubles(s->file, kDischargeNames[0], path);
+  hsize_t keep = 0;
+  while (keep < len && times[keep] <= time) ++keep;
+  for (auto& d : s->discharge)
+    if (H5Dset_extent(d, &keep) < 0) h5::fail(path, "truncating the discharge record");
+  s->discharge_len = keep;
+  s->flush_all();
+  write_xdmf(s->xdmf, std::filesystem::path(path).filename().string(), s->xdmf_frames);
+  return RunFileWriter(std::move(s));
+}
+
+RunFileWriter::~RunFileWriter() {
+  if (!s_) return;
+  try {
+    close();
+  } catch (const std::exception& e) {
+    log(LogLevel::Error, e.what());
+  }
+}
+
+const std::string& RunFileWriter::path() const { return s_->path; }
+std::size_t RunFileWriter::next_frame_index() const { return s_->next_frame; }
+
+void RunFileWriter::append_discharge(double time, double grains_passed, double mass_passed) {
+  State& s = *s_;
+  s.require_open();
+  s.pending[0].push_back(time);
+  s.pending[1].push_back(grains_passed);
+  s.pending[2].push_back(mass_passed);
+  if (s.pending[0].size() >= kDischargeBlock) s.write_pending();
+}
+
+void RunFileWriter::append_frame(double time, const Particles& p, const std::vector<std::uint16_t>& coordination) {
+  State& s = *s_;
+  s.require_open();
+  const std::string& path = s.path;
+  if (coordination.size() != p.size())
+    throw IoError(path + ": frame at time " + std::to_string(time) + ": " + std::to_string(coordination.size()) +
+                  " coordination numbers for " + std::to_string(p.size()) + " grains");
+  if (!(time >= s.last_time))
+    throw IoError(path + ": frame time " + std::to_string(time) + " before the previous frame's " +
+                  std::to_string(s.last_time));
+  const std::size_t n = p.size();
+
+  // Rows in id order (a bucket pass: ids are below next_id).
+  std::vector<std::size_t>& order = s.order;
+  order.assign(p.next_id, std::numeric_limits<std::size_t>::max());
+  for (std::size_t i = 0; i < n; ++i) order.at(p.id[i]) = i;
+  std::size_t k = 0;
+  for (std::size_t slot : order)
+    if (slot != std::numeric_limits<std::size_t>::max()) order[k++] = slot;
+  if (k != n) throw IoError(path + ": frame at time " + std::to_string(time) + ": duplicate grain ids");
+  order.resize(n);
+
+  // Two flushes per frame, so that a kill inside either leaves the older frames intact:
+  // (1) the frame is built as an anonymous group, reachable from nothing on disk, and flushed;
+  // (2) it is linked into /frames and flushed again. The second flush rewrites, in place,
+  // only the /frames name heap and symbol-table node, appending to both; a kill inside it can
+  // at worst leave the newest link half-written.
+  const std::string name = frame_name(s.next_frame);
+  auto gcpl = untimed(H5P_GROUP_CREATE, path);
+  // Links in the group's own header (new-style group): no symbol-table node per frame.
+  H5Pset_link_creation_order(gcpl, H5P_CRT_ORDER_TRACKED);
+  const auto dcpl = untimed(H5P_DATASET_CREATE, path);
+  h5::Id g(h5::check(H5Gcreate_anon(s.file, gcpl, H5P_DEFAULT), path, "creating frame " + name), H5Gclose);
+  h5::write_double_attr(g, "time", time, path);
+
+  auto write = [&](const char* ds_name, hid_t file_type, hid_t mem_type, std::size_t cols, const void* data) {
+    const hsize_t dims[2] = {n, cols};
+    h5::Id space(h5::check(H5Screate_simple(cols ? 2 : 1, dims, nullptr), path, "dataspace"), H5Sclose);
+    h5::Id ds(h5::check(H5Dcreate2(g, ds_name, file_type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), path,
+                        "creating /frames/" + name + "/" + ds_name),
+              H5Dclose);
+    if (n && H5Dwrite(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+      h5::fail(path, "writing /frames/" + name + "/" + ds_name);
+  };
+  s.ids.resize(n);
+  for (std::size_t r = 0; r < n; ++r) s.ids[r] = p.id[order[r]];
+  write("id", H5T_STD_U32LE, H5T_NATIVE_UINT32, 0, s.ids.data());
+  // Rounded to float here (to nearest, as a C++ cast) so HDF5 gets the file type as is.
+  const bool single = s.float_bytes == 4;
+  const hid_t mem_float = single ? H5T_NATIVE_FLOAT : H5T_NATIVE_DOUBLE;
+  auto gather = [&](std::size_t cols, auto&& value) -> const void* {
+    if (single) {
+      s.fbuf.resize(cols * n);
+      for (std::size_t r = 0; r < n; ++r)
+        for (std::size_t c = 0; c < cols; ++c) s.fbuf[cols * r + c] = static_cast<float>(value(order[r], c));
+      return s.fbuf.data();
+    }
+    s.dbuf.resize(cols * n);
+    for (std::size_t r = 0; r < n; ++r)
+      for (std::size_t c = 0; c < cols; ++c) s.dbuf[cols * r + c] = value(order[r], c);
+    return s.dbuf.data();
+  };
+  auto vec = [&](const std::vector<Vec3>& a) { return [&a](std::size_t i, std::size_t c) { return a[i][c]; }; };
+  write("position", s.float_type, mem_float, 3, gather(3, vec(p.position)));
+  write("velocity", s.float_type, mem_float, 3, gather(3, vec(p.velocity)));
+  write("angular_velocity", s.float_type, mem_float, 3, gather(3, vec(p.angular_velocity)));
+  write("diameter", s.float_type, mem_float, 0, gather(1, [&](std::size_t i, std::size_t) { return 2.0 * p.radius[i]; }));
+  s.coord.resize(n);
+  for (std::size_t r = 0; r < n; ++r) s.coord[r] = coordination[order[r]];
+  write("coordination", H5T_STD_U16LE, H5T_NATIVE_UINT16, 0, s.coord.data());
+
+  s.flush_all();
+  if (H5Olink(g, s.frames, name.c_str(), H5P_DEFAULT, H5P_DEFAULT) < 0) h5::fail(path, "linking frame " + name);
+  g.reset();
+  if (H5Fflush(s.file, H5F_SCOPE_GLOBAL) < 0) h5::fail(path, "flushing");
+  s.xdmf_frames.push_back({"/frames/" + name, time, n, s.float_bytes});
+  s.next_frame++;
+  s.last_time = time;
+  write_xdmf(s.xdmf, std::filesystem::path(path).filename().string(), s.xdmf_frames);
+}
+
+void RunFileWriter::flush() {
+  s_->require_open();
+  s_->flush_all();
+}
+
+void RunFileWriter::close() {
+  if (!s_ || !s_->file.valid()) return;
+  s_->flush_all();
+  s_->frames.reset();
+  for (auto& d : s_->discharge) d.reset();
+  const hid_t f = s_->file.release();  // closed here with a checked call
+  if (H5Fclose(f) < 0) h5::fail(s_->path, "closing");
+}
+
+// ---------------------------------------------------------------------------------------------
+
+RunFileReader::RunFileReader(const std::string& path) : path_(path) {
+  h5::quiet();
+  if (!std::filesystem::exists(path)) throw IoError(path + ": no such run file");
+  file_ = h5::check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), path, "opening");
+}
+
+RunFileReader::~RunFileReader() {
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+RunFileReader::RunFileReader(RunFileReader&& o) noexcept : path_(std::move(o.path_)), file_(o.file_) { o.file_ = -1; }
+
+std::vector<RunFileReader::FrameInfo> RunFileReader::frames() const {
+  std::vector<FrameInfo> out;
+  if (!h5::exists(file_, "/frames")) return out;
+  h5::Id frames = h5::open_group(file_, "/frames", path_);
+  for (const auto& name : h5::child_names(frames, path_)) {
+    h5::Id g = h5::open_group(frames, name, path_);
+    h5::Id ds = h5::open_dataset(g, "position", path_);
+    h5::Id type(h5::check(H5Dget_type(ds), path_, "type of " + name), H5Tclose);
+    out.push_back({std::stoul(name), h5::read_double_attr(g, "time", path_), h5::dataset_dims(g, "id", path_).at(0),
+                   static_cast<int>(H5Tget_size(type))});
+  }
+  return out;  // names are zero-padded: name order is index order
+}
+
+RunFileReader::Frame RunFileReader::frame(std::size_t index) const {
+  const std::string group = "/frames/" + frame_name(index);
+  if (!h5::exists(file_, group)) throw IoError(path_ + ": no frame " + group);
+  h5::Id g = h5::open_group(file_, group, path_);
+  Frame f;
+  f.time = h5::read_double_attr(g, "time", path_);
+  f.id = h5::read_ints<std::uint32_t>(g, "id", H5T_NATIVE_UINT32, path_);
+  f.position = h5::read_vec3s(g, "position", path_);
+  f.velocity = h5::read_vec3s(g, "velocity", path_);
+  f.angular_velocity = h5::read_vec3s(g, "angular_velocity", path_);
+  f.coordination = h5::read_ints<std::uint16_t>(g, "coordination", H5T_NATIVE_UINT16, path_);
+  if (h5::exists(g, "diameter")) f.diameter = h5::read_doubles(g, "diameter", path_);
+  const std::size_t n = f.id.size();
+  if (f.position.size() != n || f.velocity.size() != n || f.angular_velocity.size() != n ||
+      f.coordination.size() != n || (!f.diameter.empty() && f.diameter.size() != n))
+    throw IoError(path_ + ": " + group + " has datasets of different lengths");
+  return f;
+}
+
+RunFileReader::Discharge RunFileReader::discharge() const {
+  Discharge d;
+  d.time = h5::read_doubles(file_, kDischargeNames[0], path_);
+  d.grains_passed = h5::read_doubles(file_, kDischargeNames[1], path_);
+  d.mass_passed = h5::read_doubles(file_, kDischargeNames[2], path_);
+  // Lengths differ only after a kill tore the flush that extended them; the records up to the
+  // shortest length are all valid (raw data is written before the lengths).
+  const std::size_t n = std::min({d.time.size(), d.grains_passed.size(), d.mass_passed.size()});
+  if (d.time.size() != n || d.grains_passed.size() != n || d.mass_passed.size() != n) {
+    log_warning(path_ + ": /discharge datasets differ in length (interrupted run); using the first " +
+                std::to_string(n) + " records");
+    d.time.resize(n);
+    d.grains_passed.resize(n);
+    d.mass_passed.resize(n);
+  }
+  return d;
+}
+
+std::map<std::string, std::string> RunFileReader::config() const {
+  h5::Id cfg = h5::open_group(file_, "/config", path_);
+  return h5::read_all_string_attrs(cfg, path_);
+}
+
+std::vector<double> RunFileReader::grain_diameters() const {
+  return h5::read_doubles(file_, "/grains/diameter", path_);
+}
+
+}  // namespace hf
