@@ -1,4 +1,7 @@
 #include "validate/head_on_impact.hpp"
+#include "validate/inclined_plane.hpp"
+#include "validate/resting_contact.hpp"
+#include "validate/oblique_impact.hpp"
 #include "validate/validation_case.hpp"
 #include "validate/wall_impact.hpp"
 
@@ -6,7 +9,7 @@ namespace hf::validate {
 
 std::vector<ValidationCase> all_validation_cases() {
   std::vector<ValidationCase> all;
-  for (auto family : {head_on_cases, wall_impact_cases})
+  for (auto family : {head_on_cases, wall_impact_cases, oblique_impact_cases, resting_contact_cases, inclined_plane_cases})
     for (auto& c : family()) all.push_back(std::move(c));
   return all;
 }
