@@ -98,6 +98,33 @@ std::string read_string_attr(hid_t obj, const std::string& name, const std::stri
   return read_string_attr_id(attr, name, file);
 }
 
+void write_string_dataset(hid_t loc, const std::string& name, const std::string& value, const std::string& file) {
+  Id type(check(H5Tcopy(H5T_C_S1), file, "string type"), H5Tclose);
+  H5Tset_size(type, H5T_VARIABLE);
+  H5Tset_cset(type, H5T_CSET_UTF8);
+  Id space(check(H5Screate(H5S_SCALAR), file, "scalar space"), H5Sclose);
+  Id ds(check(H5Dcreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), file,
+              "creating dataset " + name),
+        H5Dclose);
+  const char* p = value.c_str();
+  if (H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p) < 0) fail(file, "writing dataset " + name);
+}
+
+std::string read_string_dataset(hid_t loc, const std::string& name, const std::string& file) {
+  Id ds = open_dataset(loc, name, file);
+  Id ftype(check(H5Dget_type(ds), file, "type of " + name), H5Tclose);
+  if (H5Tget_class(ftype) != H5T_STRING || H5Tis_variable_str(ftype) <= 0)
+    throw IoError(file + ": dataset " + name + " is not a variable-length string");
+  Id mtype(check(H5Tcopy(H5T_C_S1), file, "string type"), H5Tclose);
+  H5Tset_size(mtype, H5T_VARIABLE);
+  H5Tset_cset(mtype, H5Tget_cset(ftype));
+  char* p = nullptr;
+  if (H5Dread(ds, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p) < 0) fail(file, "reading dataset " + name);
+  std::string s = p ? p : "";
+  H5free_memory(p);
+  return s;
+}
+
 namespace {
 template <class T>
 void write_scalar_attr(hid_t obj, const std::string& name, hid_t file_type, hid_t mem_type, T value,

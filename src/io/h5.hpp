@@ -65,6 +65,9 @@ Id open_dataset(hid_t loc, const std::string& name, const std::string& file);
 // Attributes: scalar strings are variable-length UTF-8; both kinds are read.
 void write_string_attr(hid_t obj, const std::string& name, const std::string& value, const std::string& file);
 std::string read_string_attr(hid_t obj, const std::string& name, const std::string& file);
+// Scalar variable-length UTF-8 string datasets (for text too long for an attribute).
+void write_string_dataset(hid_t loc, const std::string& name, const std::string& value, const std::string& file);
+std::string read_string_dataset(hid_t loc, const std::string& name, const std::string& file);
 void write_double_attr(hid_t obj, const std::string& name, double value, const std::string& file);
 double read_double_attr(hid_t obj, const std::string& name, const std::string& file);
 void write_u64_attr(hid_t obj, const std::string& name, std::uint64_t value, const std::string& file);

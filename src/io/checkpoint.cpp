@@ -1,0 +1,182 @@
+#include "io/checkpoint.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "core/version.hpp"
+#include "io/h5.hpp"
+
+namespace hf {
+namespace {
+
+constexpr const char* kFormat = "hopperflow-checkpoint-1";
+
+void check_name(const std::string& name, const std::string& path) {
+  if (name.empty() || name.find('/') != std::string::npos || name == ".")
+    throw IoError(path + ": checkpoint array name '" + name + "' must be non-empty and without '/'");
+}
+
+void write_vec3s(hid_t g, const std::string& name, const std::vector<Vec3>& v, const std::string& path) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(double));
+  h5::write_dataset(g, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v.size(), 3, v.data(), path);
+}
+void write_doubles(hid_t g, const std::string& name, const std::vector<double>& v, const std::string& path) {
+  h5::write_dataset(g, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v.size(), 0, v.data(), path);
+}
+void write_u64s(hid_t g, const std::string& name, const std::vector<std::uint64_t>& v, const std::string& path) {
+  h5::write_dataset(g, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, v.size(), 0, v.data(), path);
+}
+
+void fsync_path(const std::string& p, int flags) {
+  const int fd = ::open(p.c_str(), flags);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+}
+
+void write_file(const std::string& tmp, const std::string& path, const Checkpoint& c) {
+  h5::Id file(h5::check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), tmp, "creating"), H5Fclose);
+  h5::write_string_attr(file, "format", kFormat, path);
+  h5::write_string_attr(file, "version", version(), path);
+  h5::write_string_attr(file, "stage", c.stage, path);
+  h5::write_double_attr(file, "time", c.time, path);
+  h5::write_u64_attr(file, "step", c.step, path);
+  h5::write_u64_attr(file, "next_id", c.particles.next_id, path);
+  h5::write_string_dataset(file, "config_ini", c.config_ini, path);
+
+  const Particles& p = c.particles;
+  {
+    h5::Id g = h5::create_group(file, "particles", path);
+    write_vec3s(g, "position", p.position, path);
+    write_vec3s(g, "velocity", p.velocity, path);
+    write_vec3s(g, "angular_velocity", p.angular_velocity, path);
+    write_vec3s(g, "force", p.force, path);
+    write_vec3s(g, "torque", p.torque, path);
+    write_doubles(g, "radius", p.radius, path);
+    write_doubles(g, "mass", p.mass, path);
+    write_doubles(g, "inv_mass", p.inv_mass, path);
+    write_doubles(g, "inv_inertia", p.inv_inertia, path);
+    h5::write_dataset(g, "id", H5T_STD_U32LE, H5T_NATIVE_UINT32, p.id.size(), 0, p.id.data(), path);
+  }
+  {
+    h5::Id g = h5::create_group(file, "history", path);
+    write_u64s(g, "keys", c.history_keys, path);
+    write_vec3s(g, "values", c.history_values, path);
+  }
+  {
+    h5::Id g = h5::create_group(file, "extra", path);
+    for (const auto& [k, v] : c.extra) {
+      check_name(k, path);
+      h5::write_string_dataset(g, k, v, path);
+    }
+  }
+  {
+    h5::Id g = h5::create_group(file, "real_arrays", path);
+    for (const auto& [k, v] : c.real_arrays) check_name(k, path), write_doubles(g, k, v, path);
+  }
+  {
+    h5::Id g = h5::create_group(file, "int_arrays", path);
+    for (const auto& [k, v] : c.int_arrays) check_name(k, path), write_u64s(g, k, v, path);
+  }
+  {
+    h5::Id g = h5::create_group(file, "vec3_arrays", path);
+    for (const auto& [k, v] : c.vec3_arrays) check_name(k, path), write_vec3s(g, k, v, path);
+  }
+  const hid_t f = file.release();
+  if (H5Fclose(f) < 0) h5::fail(tmp, "closing");
+}
+
+}  // namespace
+
+void write_checkpoint(const std::string& path, const Checkpoint& c) {
+  h5::quiet();
+  const Particles& p = c.particles;
+  const std::size_t n = p.size();
+  if (p.velocity.size() != n || p.angular_velocity.size() != n || p.force.size() != n || p.torque.size() != n ||
+      p.radius.size() != n || p.mass.size() != n || p.inv_mass.size() != n || p.inv_inertia.size() != n ||
+      p.id.size() != n)
+    throw IoError(path + ": checkpoint of particles whose arrays differ in length");
+  if (c.history_keys.size() != c.history_values.size())
+    throw IoError(path + ": checkpoint history has " + std::to_string(c.history_keys.size()) + " keys and " +
+                  std::to_string(c.history_values.size()) + " values");
+  const std::string tmp = path + ".tmp-" + std::to_string(getpid());
+  try {
+    write_file(tmp, path, c);
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+  fsync_path(tmp, O_RDONLY);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw IoError(path + ": cannot rename the new checkpoint " + tmp + " onto it");
+  }
+  const auto dir = std::filesystem::path(path).parent_path();
+  fsync_path(dir.empty() ? "." : dir.string(), O_RDONLY | O_DIRECTORY);  // the rename itself
+}
+
+Checkpoint read_checkpoint(const std::string& path) {
+  h5::quiet();
+  if (!std::filesystem::exists(path)) throw IoError(path + ": no such checkpoint");
+  h5::Id file(h5::check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), path, "opening checkpoint"), H5Fclose);
+  if (H5Aexists(file, "format") <= 0 || h5::read_string_attr(file, "format", path) != kFormat)
+    throw IoError(path + ": not a hopperflow checkpoint (no format attribute '" + std::string(kFormat) + "')");
+  Checkpoint c;
+  c.stage = h5::read_string_attr(file, "stage", path);
+  c.time = h5::read_double_attr(file, "time", path);
+  c.step = h5::read_u64_attr(file, "step", path);
+  c.config_ini = h5::read_string_dataset(file, "config_ini", path);
+
+  Particles& p = c.particles;
+  p.next_id = static_cast<std::uint32_t>(h5::read_u64_attr(file, "next_id", path));
+  {
+    h5::Id g = h5::open_group(file, "particles", path);
+    p.position = h5::read_vec3s(g, "position", path);
+    p.velocity = h5::read_vec3s(g, "velocity", path);
+    p.angular_velocity = h5::read_vec3s(g, "angular_velocity", path);
+    p.force = h5::read_vec3s(g, "force", path);
+    p.torque = h5::read_vec3s(g, "torque", path);
+    p.radius = h5::read_doubles(g, "radius", path);
+    p.mass = h5::read_doubles(g, "mass", path);
+    p.inv_mass = h5::read_doubles(g, "inv_mass", path);
+    p.inv_inertia = h5::read_doubles(g, "inv_inertia", path);
+    p.id = h5::read_ints<std::uint32_t>(g, "id", H5T_NATIVE_UINT32, path);
+  }
+  const std::size_t n = p.position.size();
+  if (p.velocity.size() != n || p.angular_velocity.size() != n || p.force.size() != n || p.torque.size() != n ||
+      p.radius.size() != n || p.mass.size() != n || p.inv_mass.size() != n || p.inv_inertia.size() != n ||
+      p.id.size() != n)
+    throw IoError(path + ": /particles arrays differ in length");
+  for (std::uint32_t id : p.id)
+    if (id >= p.next_id) throw IoError(path + ": grain id " + std::to_string(id) + " not below next_id");
+  {
+    h5::Id g = h5::open_group(file, "history", path);
+    c.history_keys = h5::read_ints<std::uint64_t>(g, "keys", H5T_NATIVE_UINT64, path);
+    c.history_values = h5::read_vec3s(g, "values", path);
+    if (c.history_keys.size() != c.history_values.size()) throw IoError(path + ": /history keys and values differ in length");
+  }
+  {
+    h5::Id g = h5::open_group(file, "extra", path);
+    for (const auto& name : h5::child_names(g, path)) c.extra[name] = h5::read_string_dataset(g, name, path);
+  }
+  {
+    h5::Id g = h5::open_group(file, "real_arrays", path);
+    for (const auto& name : h5::child_names(g, path)) c.real_arrays[name] = h5::read_doubles(g, name, path);
+  }
+  {
+    h5::Id g = h5::open_group(file, "int_arrays", path);
+    for (const auto& name : h5::child_names(g, path))
+      c.int_arrays[name] = h5::read_ints<std::uint64_t>(g, name, H5T_NATIVE_UINT64, path);
+  }
+  {
+    h5::Id g = h5::open_group(file, "vec3_arrays", path);
+    for (const auto& name : h5::child_names(g, path)) c.vec3_arrays[name] = h5::read_vec3s(g, name, path);
+  }
+  return c;
+}
+
+}  // namespace hf

@@ -1,0 +1,37 @@
+#pragma once
+// Checkpoints: the complete state a stage needs to continue bit for bit, in one HDF5 file.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/particles.hpp"
+
+namespace hf {
+
+struct Checkpoint {
+  Particles particles;             // every array, in storage order, and next_id
+  double time = 0;                 // simulated time of the state
+  std::uint64_t step = 0;          // steps done in this stage
+  std::string stage;               // "fill", "discharge", ...
+  std::string config_ini;          // Config::to_ini() of the run, to refuse a resume under another config
+  // Tangential springs keyed by grain ids (opaque here; see contact/tangential_history.hpp).
+  std::vector<std::uint64_t> history_keys;
+  std::vector<Vec3> history_values;
+  // Anything else a stage keeps (wall histories, counters, RNG state, accumulators), by name.
+  // Names: non-empty, without '/'.
+  std::map<std::string, std::string> extra;
+  std::map<std::string, std::vector<double>> real_arrays;
+  std::map<std::string, std::vector<std::uint64_t>> int_arrays;
+  std::map<std::string, std::vector<Vec3>> vec3_arrays;
+};
+
+// Writes atomically: a temporary file beside `path` is written, closed, fsynced and renamed over
+// `path`, so `path` always holds either the previous checkpoint or this one. Throws IoError.
+void write_checkpoint(const std::string& path, const Checkpoint& checkpoint);
+
+// Reads a checkpoint back exactly (every double bit for bit). Throws IoError naming the file
+// when it is missing, not a checkpoint, or inconsistent (arrays of different lengths).
+Checkpoint read_checkpoint(const std::string& path);
+
+}  // namespace hf
