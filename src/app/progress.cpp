@@ -1,0 +1,78 @@
+#include "app/progress.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace hf::app {
+namespace {
+constexpr double kTtyPeriod = 0.25;  // s between redraws on a terminal
+constexpr double kLogPeriod = 30.0;  // s between lines in a log
+
+std::string duration_text(double s) {
+  if (!std::isfinite(s) || s < 0) return "--";
+  char buf[32];
+  const long t = std::lround(s);
+  if (t >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  else if (t >= 60)
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%lds", t);
+  return buf;
+}
+}  // namespace
+
+Progress::Progress(std::string stage, double total_time) : Progress(std::move(stage), total_time, std::cerr, isatty(2)) {}
+
+Progress::Progress(std::string stage, double total_time, std::ostream& out, bool tty)
+    : stage_(std::move(stage)), total_(total_time), out_(out), tty_(tty), start_(Clock::now()), last_draw_(start_) {}
+
+std::string Progress::line(double sim_time, std::uint64_t steps, std::size_t grains, double wall) const {
+  // Rates over less than a tenth of a second say nothing yet.
+  const bool measured = wall >= 0.1;
+  char rate[32] = "--";
+  if (measured) std::snprintf(rate, sizeof rate, "%.0f", steps / wall);
+  // ETA from the simulated-time rate so far: the step count of a stage is not known ahead.
+  const double eta = measured && sim_time > 0 ? (total_ - sim_time) * wall / sim_time : NAN;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s  t = %.4g / %.4g (%3.0f%%)  %s steps/s  %zu grains  ETA %s", stage_.c_str(),
+                sim_time, total_, total_ > 0 ? 100.0 * std::min(1.0, std::max(0.0, sim_time / total_)) : 100.0, rate,
+                grains, duration_text(eta).c_str());
+  return buf;
+}
+
+void Progress::draw(double wall) {
+  const std::string text = line(sim_, steps_, grains_, wall);
+  if (tty_) {
+    // Pad over the remains of a longer previous line.
+    out_ << '\r' << text << std::string(last_width_ > text.size() ? last_width_ - text.size() : 0, ' ') << std::flush;
+    last_width_ = text.size();
+  } else {
+    out_ << text << '\n' << std::flush;
+  }
+  drawn_ = true;
+}
+
+void Progress::update(double sim_time, std::uint64_t steps_done, std::size_t grains_left) {
+  sim_ = sim_time;
+  steps_ = steps_done;
+  grains_ = grains_left;
+  const auto now = Clock::now();
+  const double since = std::chrono::duration<double>(now - last_draw_).count();
+  if (drawn_ && since < (tty_ ? kTtyPeriod : kLogPeriod)) return;  // the first update always draws
+  last_draw_ = now;
+  draw(std::chrono::duration<double>(now - start_).count());
+}
+
+void Progress::finish() {
+  if (finished_) return;
+  finished_ = true;
+  draw(std::chrono::duration<double>(Clock::now() - start_).count());
+  if (tty_) out_ << '\n' << std::flush;
+}
+
+}  // namespace hf::app

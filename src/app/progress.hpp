@@ -1,0 +1,42 @@
+#pragma once
+#include <chrono>
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+
+namespace hf::app {
+
+// One status line for a long stage: stage, simulated time / total, steps per second, grains
+// left, ETA. On a terminal the line is redrawn in place (\r) at most 4 times a second; when
+// the stream is not a terminal (a log file), a plain line is written every 30 s instead.
+class Progress {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  // Writes to stderr, redrawing in place iff stderr is a terminal.
+  Progress(std::string stage, double total_time);
+  // For tests and other streams: `tty` chooses the redraw style.
+  Progress(std::string stage, double total_time, std::ostream& out, bool tty);
+
+  // Cheap when called every step: returns at once unless a redraw is due.
+  void update(double sim_time, std::uint64_t steps_done, std::size_t grains_left);
+  void finish();  // final line (with a newline on a terminal); idempotent
+
+  // The text of the line for the given state and wall-clock seconds since the start.
+  std::string line(double sim_time, std::uint64_t steps_done, std::size_t grains_left, double wall_seconds) const;
+
+ private:
+  std::string stage_;
+  double total_;
+  std::ostream& out_;
+  bool tty_;
+  Clock::time_point start_, last_draw_;
+  bool drawn_ = false, finished_ = false;
+  std::size_t last_width_ = 0;
+  double sim_ = 0;
+  std::uint64_t steps_ = 0;
+  std::size_t grains_ = 0;
+  void draw(double wall_seconds);
+};
+
+}  // namespace hf::app
