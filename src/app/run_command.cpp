@@ -1,4 +1,179 @@
-// PLACEHOLDER: replaced by the owner of the 'run' subcommand.
+// hopperflow run CONFIG [--set section.key=value ...] [--resume] [--out DIR | --output FILE] [--quiet]
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <mutex>
+#include <string>
+#include <vector>
+
 #include "app/commands.hpp"
-int hf::app::run_main(int, char**) { std::cerr << "hopperflow run: not built yet\n"; return 2; }
+#include "core/config.hpp"
+#include "core/log.hpp"
+#include "io/io_error.hpp"
+#include "sim/run_driver.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+const char* kUsage =
+    "usage: hopperflow run CONFIG [options]\n"
+    "\n"
+    "Fills the hopper with a generated sample (or takes grains from sample.source = PATH.csv),\n"
+    "opens the outlet at t = 0 and integrates for time.duration, writing run.h5 + run.xdmf\n"
+    "(frames, discharge curve, config), run.log and checkpoints beside output.file.\n"
+    "\n"
+    "options:\n"
+    "  --set section.key=value  override one config key (repeatable; see the keys below)\n"
+    "  --resume                 continue the run of output.file from its checkpoint\n"
+    "                           (run.checkpoint.h5; same config and --set values)\n"
+    "  --out DIR                write run.h5 (and the rest) into DIR (created); sets output.file\n"
+    "  --output FILE            the run file itself; sets output.file\n"
+    "  --quiet                  no progress line and no info messages on the terminal (run.log\n"
+    "                           still has everything)\n"
+    "  --help                   this text\n"
+    "\n"
+    "SIGINT/SIGTERM: the run writes a checkpoint at the current step, closes its files and\n"
+    "exits with status 130; --resume continues it. Exit status 2: bad input (the message names\n"
+    "the key, the value and what is accepted; nothing written before is overwritten).\n\n";
+
+struct Terminal {
+  bool quiet = false;
+  bool progress_shown = false;
+  std::mutex mu;
+  void clear_progress() {
+    if (progress_shown) std::cerr << "\r\033[K";
+    progress_shown = false;
+  }
+};
+
+std::string hms(double s) {
+  if (s < 0) return "?";
+  char buf[32];
+  const long t = static_cast<long>(s + 0.5);
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
+  return buf;
+}
+
+}  // namespace
+
+int hf::app::run_main(int argc, char** argv) {
+  std::string config_path, out_dir, out_file;
+  std::vector<std::string> sets;
+  bool resume = false;
+  Terminal term;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    auto value = [&](const char* opt) -> std::string {
+      if (a + 1 >= argc) {
+        std::cerr << "hopperflow run: " << opt << " needs a value\n";
+        std::exit(2);
+      }
+      return argv[++a];
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::cout << kUsage << hf::Config::help_text();
+      return 0;
+    } else if (arg == "--set") {
+      sets.push_back(value("--set"));
+    } else if (arg.rfind("--set=", 0) == 0) {
+      sets.push_back(arg.substr(6));
+    } else if (arg == "--resume") {
+      resume = true;
+    } else if (arg == "--out") {
+      out_dir = value("--out");
+    } else if (arg == "--output") {
+      out_file = value("--output");
+    } else if (arg == "--quiet") {
+      term.quiet = true;
+    } else if (!arg.empty() && arg[0] == '-') {
+      std::cerr << "hopperflow run: unknown option '" << arg << "' (--help lists them)\n";
+      return 2;
+    } else if (config_path.empty()) {
+      config_path = arg;
+    } else {
+      std::cerr << "hopperflow run: one CONFIG only (got '" << config_path << "' and '" << arg << "')\n";
+      return 2;
+    }
+  }
+  if (config_path.empty()) {
+    std::cerr << "hopperflow run: missing CONFIG\n\n" << kUsage;
+    return 2;
+  }
+  if (!out_dir.empty() && !out_file.empty()) {
+    std::cerr << "hopperflow run: --out and --output exclude each other\n";
+    return 2;
+  }
+  if (!out_dir.empty()) sets.push_back("output.file=" + (std::filesystem::path(out_dir) / "run.h5").string());
+  if (!out_file.empty()) sets.push_back("output.file=" + out_file);
+
+  std::ofstream log_file;
+  // The sink refers to log_file and term: detach it before they go (declared after them).
+  struct SinkReset {
+    ~SinkReset() { hf::set_log_sink(nullptr); }
+  } sink_reset;
+  hf::set_log_sink([&](hf::LogLevel level, const std::string& m) {
+    std::lock_guard lock(term.mu);
+    const char* tag = level == hf::LogLevel::Warning ? "warning: " : level == hf::LogLevel::Error ? "error: " : "";
+    if (log_file) log_file << tag << m << '\n' << std::flush;
+    if (level >= hf::LogLevel::Warning || (!term.quiet && level == hf::LogLevel::Info)) {
+      term.clear_progress();
+      std::cerr << tag << m << '\n';
+    }
+  });
+
+  try {
+    const hf::Config config = hf::Config::load(config_path, sets);
+    hf::check_run_inputs(config, resume);
+    const std::string out = config.str("output.file");
+    std::filesystem::create_directories(std::filesystem::absolute(out).parent_path());
+    log_file.open(hf::log_path_for(out), std::ios::app);
+    if (!log_file) throw hf::IoError(hf::log_path_for(out) + ": cannot be opened for writing");
+    log_file << "---- hopperflow run " << config_path;
+    for (const auto& s : sets) log_file << " --set " << s;
+    log_file << (resume ? " --resume" : "") << '\n';
+
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    hf::RunRequest req;
+    req.config = config;
+    req.resume = resume;
+    req.stop = &g_stop;
+    const bool tty = isatty(STDERR_FILENO);
+    if (!term.quiet)
+      req.progress = [&](const hf::RunProgress& p) {
+        std::lock_guard lock(term.mu);
+        char line[256];
+        if (p.stage == "fill")
+          std::snprintf(line, sizeof line, "fill       t = %8.3f  %8.0f steps/s  %zu grains  KE/grain %.3g", p.time,
+                        p.steps_per_second, p.grains, p.ke_per_grain);
+        else
+          std::snprintf(line, sizeof line, "discharge  t = %8.4f / %g  %8.0f steps/s  %zu grains left  ETA %s", p.time,
+                        p.end_time, p.steps_per_second, p.grains, hms(p.eta_seconds).c_str());
+        std::cerr << (tty ? "\r\033[K" : "") << line << (tty ? "" : "\n") << std::flush;
+        term.progress_shown = tty;
+      };
+    const hf::RunSummary s = hf::run_simulation(req);
+    {
+      std::lock_guard lock(term.mu);
+      term.clear_progress();
+    }
+    if (s.interrupted) return 130;
+    if (!term.quiet) std::cerr << "wrote " << s.output << '\n';
+    return 0;
+  } catch (const std::exception& e) {
+    {
+      std::lock_guard lock(term.mu);
+      term.clear_progress();
+    }
+    if (log_file) log_file << "error: " << e.what() << '\n';
+    std::cerr << "hopperflow run: " << e.what() << '\n';
+    return 2;
+  }
+}

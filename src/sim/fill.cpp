@@ -1,0 +1,143 @@
+#include "sim/fill.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "core/log.hpp"
+
+namespace hf {
+
+namespace {
+std::string fmt(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+}  // namespace
+
+FillSettings fill_settings_from_config(const Config& c) {
+  FillSettings f;
+  f.dt = c.real("fill.dt");
+  f.damping = c.real("fill.damping");
+  f.ke_threshold = c.real("fill.ke_threshold");
+  f.max_time = c.real("fill.max_time");
+  return f;
+}
+
+Particles place_in_hopper(const std::vector<double>& diameter, const Hopper& hopper, double density,
+                          double& lattice_top) {
+  const std::size_t n = diameter.size();
+  double d_max = 0, solid = 0;
+  for (double d : diameter) {
+    d_max = std::max(d_max, d);
+    solid += std::numbers::pi / 6 * d * d * d;
+  }
+  // Random close packing (0.64) is the densest a random pile gets.
+  if (solid > 0.64 * hopper.volume()) {
+    const double per_grain = solid / std::max<std::size_t>(n, 1);
+    throw ConfigError("config: sample.grains = '" + std::to_string(n) + "': the grains' solid volume " + fmt(solid) +
+                      " exceeds 0.64 of the hopper's volume " + fmt(hopper.volume()) +
+                      "; accepted: at most about " + std::to_string(static_cast<long long>(0.64 * hopper.volume() / per_grain)) +
+                      " grains for this hopper and sample (or raise hopper.height)");
+  }
+  // FCC lattice, nearest neighbours s apart (s > d_max: no overlaps), cube side a = s sqrt 2.
+  const double s = 1.02 * d_max, a = s * std::numbers::sqrt2, clearance = 0.51 * d_max;
+  const double R = hopper.inlet_radius();
+  const int half = static_cast<int>(std::ceil(R / a)) + 1;
+  const Vec3 basis[4] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+  Particles p;
+  std::size_t placed = 0;
+  lattice_top = 0;
+  // Layers of half a cell: z = clearance + k a / 2; within a layer by y then x.
+  for (int k = 0; placed < n; ++k) {
+    const double z = clearance + 0.5 * a * k;
+    if (k > 100000) throw ConfigError("config: hopper: no room found for the grains (lattice of spacing " + fmt(s) + ")");
+    const int sub = k % 2;
+    for (int j = -half; j <= half && placed < n; ++j)
+      for (int i = -half; i <= half && placed < n; ++i)
+        for (const Vec3& b : basis) {
+          if ((b.z() > 0) != (sub == 1)) continue;
+          const Vec3 x((i + b.x()) * a, (j + b.y()) * a, z);
+          if (!hopper.holds(x, clearance)) continue;
+          p.add(x, diameter[placed], density);
+          ++placed;
+          lattice_top = std::max(lattice_top, z);
+          if (placed == n) break;
+        }
+  }
+  return p;
+}
+
+FillResult run_fill(const std::vector<double>& diameter, const Hopper& hopper, double density,
+                    SimulationSettings settings, const FillSettings& fill, const FillProgress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  double lattice_top = 0;
+  Particles grains = place_in_hopper(diameter, hopper, density, lattice_top);
+  double d_max = 0;
+  for (double d : diameter) d_max = std::max(d_max, d);
+
+  FillResult r;
+  const double limit = Simulation::stable_time_step(grains, settings.grain_law, settings.wall_law);
+  r.dt = fill.dt;
+  if (r.dt > 0.5 * limit) {
+    r.dt = 0.5 * limit;
+    log_warning("fill: fill.dt = " + fmt(fill.dt) + " is beyond half the stability limit " + fmt(limit) +
+                " of the lightest grain; filling with dt = " + fmt(r.dt));
+  }
+  settings.dt = r.dt;
+  settings.drag = fill.damping;
+  settings.removal_z = -std::numeric_limits<double>::infinity();
+  const std::size_t n = grains.size();
+  log_info("fill: " + std::to_string(n) + " grains on an FCC lattice up to z = " + fmt(lattice_top) +
+           " (hopper inlet at " + fmt(hopper.top()) + "), dt " + fmt(r.dt) + ", drag " + fmt(fill.damping));
+
+  Simulation sim(std::move(grains), settings);
+  sim.add_wall(hopper.wall());
+  sim.add_wall(Hopper::plug());
+  if (lattice_top + d_max > hopper.top()) sim.add_wall(hopper.extension(lattice_top + 2 * d_max + 1));
+
+  // Do not judge the energy before the highest grain can have landed (all start at rest).
+  const double g = settings.gravity.norm();
+  const double t_land = std::sqrt(2 * (lattice_top + d_max) / std::max(g, 1e-300));
+  for (;;) {
+    sim.advance(fill.check_every);
+    r.ke_per_grain = sim.grains().kinetic_energy() / static_cast<double>(n);
+    if (progress) progress(sim.time(), r.ke_per_grain, n);
+    if (sim.time() > t_land && r.ke_per_grain < fill.ke_threshold) break;
+    if (sim.time() > fill.max_time)
+      throw ConfigError("config: fill.max_time = '" + fmt(fill.max_time) +
+                        "': the packing did not settle (kinetic energy per grain " + fmt(r.ke_per_grain) +
+                        " > fill.ke_threshold " + fmt(fill.ke_threshold) +
+                        "); accepted: a longer time, or raise fill.damping / fill.ke_threshold");
+  }
+  r.time = sim.time();
+  r.steps = sim.step_count();
+
+  // Trim to the inlet and re-number in id (sampling) order.
+  const Particles& s = sim.grains();
+  std::vector<std::uint32_t> order(s.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<std::uint32_t>(k);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return s.id[x] < s.id[y]; });
+  for (std::size_t k = 0; k < s.size(); ++k) r.pile_top = std::max(r.pile_top, s.position[k].z() + s.radius[k]);
+  for (auto k : order) {
+    if (s.position[k].z() + s.radius[k] > hopper.top()) {
+      ++r.trimmed;
+      continue;
+    }
+    r.grains.add(s.position[k], 2 * s.radius[k], density, s.velocity[k], s.angular_velocity[k]);
+  }
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  log_info("fill: settled after " + fmt(r.time) + " time units (" + std::to_string(r.steps) + " steps, " +
+           fmt(r.wall_seconds) + " s), kinetic energy per grain " + fmt(r.ke_per_grain) + "; pile top " +
+           fmt(r.pile_top) + ", " + std::to_string(r.trimmed) + " grains above the inlet z = " + fmt(hopper.top()) +
+           " removed, " + std::to_string(r.grains.size()) + " left");
+  if (r.pile_top < hopper.top() - 2 * d_max)
+    log_warning("fill: the settled pile ends at z = " + fmt(r.pile_top) + ", below the inlet hopper.height = " +
+                fmt(hopper.top()) + ": more grains (sample.grains) would fill the hopper to its inlet");
+  return r;
+}
+
+}  // namespace hf

@@ -1,0 +1,53 @@
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/config.hpp"
+#include "core/particles.hpp"
+#include "sim/simulation.hpp"
+#include "walls/hopper_walls.hpp"
+
+namespace hf {
+
+// The filling stage: grains placed on an FCC lattice inside the closed hopper and
+// the cylinder above its inlet (no overlaps: the lattice's nearest-neighbour
+// distance exceeds the largest diameter), dropped under gravity with the plug in,
+// with its own time step (fill.dt) and a viscous drag (fill.damping) until the
+// kinetic energy per grain is below fill.ke_threshold. Then the free surface is
+// made to end at the inlet by removing the grains whose top is above H (the count
+// is logged); the grains left are re-numbered 0..N'-1 in their sampling order.
+struct FillSettings {
+  double dt = 1e-4;            // fill.dt; reduced to half the stability limit when beyond it
+  double damping = 0.2;        // fill.damping: drag rate (1/time)
+  double ke_threshold = 1e-3;  // fill.ke_threshold: per grain
+  double max_time = 50;        // fill.max_time
+  std::uint64_t check_every = 200;  // steps between kinetic-energy checks
+};
+
+struct FillResult {
+  Particles grains;            // settled and trimmed, ids 0..N'-1, velocities as settled
+  double time = 0;             // simulated filling time
+  std::uint64_t steps = 0;
+  double dt = 0;               // the time step used
+  double ke_per_grain = 0;     // at the end
+  std::size_t trimmed = 0;     // grains removed above the inlet
+  double pile_top = 0;         // highest grain top before trimming
+  double wall_seconds = 0;
+};
+
+// Lattice placement of the sample (diameter index = id) inside the hopper, lowest
+// sites first. Throws ConfigError naming sample.grains when the grains' solid volume
+// exceeds 0.64 of the hopper's volume (they cannot fit below the inlet).
+Particles place_in_hopper(const std::vector<double>& diameter, const Hopper& hopper, double density,
+                          double& lattice_top);
+
+using FillProgress = std::function<void(double time, double ke_per_grain, std::size_t grains)>;
+
+FillResult run_fill(const std::vector<double>& diameter, const Hopper& hopper, double density,
+                    SimulationSettings settings, const FillSettings& fill, const FillProgress& progress = {});
+
+FillSettings fill_settings_from_config(const Config& config);
+
+}  // namespace hf

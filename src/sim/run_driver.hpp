@@ -1,0 +1,58 @@
+#pragma once
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "core/config.hpp"
+
+namespace hf {
+
+// `hopperflow run` without the terminal: the stages sample -> fill (or a grain CSV)
+// -> discharge, with output scheduling, checkpoints and resume.
+//
+// Files, all beside output.file (run.h5): run.xdmf, run.checkpoint.h5 (the latest
+// checkpoint), fill.h5 (the settled packing, fill.state), and the log the caller
+// writes. Nothing that exists is overwritten by a fresh run: it refuses before any
+// work when run.h5 or run.xdmf exists (use --resume or another output).
+struct RunProgress {
+  std::string stage;         // "fill" or "discharge"
+  double time = 0;           // simulated time of the stage
+  double end_time = 0;       // the stage's end (fill: fill.max_time)
+  double steps_per_second = 0;
+  std::size_t grains = 0;    // grains left (discharge) or in the fill
+  double eta_seconds = -1;   // -1 when unknown
+  double ke_per_grain = -1;  // fill only
+};
+
+struct RunRequest {
+  Config config;
+  bool resume = false;
+  const std::atomic<bool>* stop = nullptr;  // set by SIGINT/SIGTERM: checkpoint and return
+  std::function<void(const RunProgress&)> progress;
+};
+
+struct RunSummary {
+  bool interrupted = false;
+  bool fill_reused = false;
+  std::uint64_t fill_steps = 0;
+  double fill_time = 0, fill_wall_seconds = 0;
+  std::uint64_t steps = 0;           // discharge steps done in this invocation
+  double discharge_wall_seconds = 0;
+  double grain_steps_per_second = 0;
+  std::size_t initial_grains = 0, grains_left = 0;
+  double mass_passed = 0, initial_mass = 0;
+  std::string output;
+};
+
+// Paths derived from output.file.
+std::string checkpoint_path_for(const std::string& run_h5);
+std::string log_path_for(const std::string& run_h5);
+
+// The checks a fresh run or resume makes before writing anything (output free, mesh
+// readable, source readable, ...). Throws ConfigError / IoError with the key and value.
+void check_run_inputs(const Config& config, bool resume);
+
+RunSummary run_simulation(const RunRequest& request);
+
+}  // namespace hf
