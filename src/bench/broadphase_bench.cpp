@@ -219,9 +219,12 @@ void step_rows(const Options& opt, std::vector<Row>& rows, std::ostream& log) {
     row->settled_step_ms = a.step_ms;
     row->settled_share = a.share;
     row->settled_steps_per_rebuild = a.steps_per_rebuild;
-    // Discharge: the floor removed, grains below z = -2 removed at rebuilds:
-    // the whole column falls out of the box (every grain moving, grains leaving).
+    // Discharge: the floor removed, every grain started at 3 D/time downwards
+    // (the outlet speed of a hopper a few diameters wide), grains below z = -2
+    // removed at rebuilds: the column falls out of the box, every grain moving
+    // and some leaving, the broadphase's worst case.
     Particles start = settled_sim.grains();
+    for (auto& v : start.velocity) v.z() -= 3.0;
     s.removal_z = p.box_min.z() - 2.0;
     Simulation discharge(start, s);
     add_box_walls(discharge, p, false);
@@ -307,10 +310,10 @@ int broadphase_main(int argc, char** argv) {
       ("brute-max-n", po::value(&opt.brute_max_n)->default_value(5000), "brute force only up to this N")
       ("step-n", po::value(&opt.step_n)->default_value(50000), "grains of the whole-step runs (0: skip them)")
       ("step-cov", po::value(&opt.step_cov)->default_value(0.0), "diameter COV of the whole-step runs")
-      ("settle-steps", po::value(&opt.settle_steps)->default_value(6000), "steps settling the box (grid, with drag)")
+      ("settle-steps", po::value(&opt.settle_steps)->default_value(4000), "steps settling the box (grid, with drag)")
       ("measure-steps", po::value(&opt.measure_steps)->default_value(2000), "steps measured on the settled box")
-      ("discharge-steps", po::value(&opt.discharge_steps)->default_value(2000),
-       "steps measured after the floor is removed");
+      ("discharge-steps", po::value(&opt.discharge_steps)->default_value(2500),
+       "steps measured after the floor is removed (grains thrown down at 3 D/time)");
   po::variables_map vm;
   try {
     po::store(po::parse_command_line(argc, argv, desc), vm);
