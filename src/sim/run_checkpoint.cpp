@@ -21,7 +21,8 @@ void u32s(hid_t g, const char* name, const std::vector<std::uint32_t>& v, const 
 }
 }  // namespace
 
-void write_run_checkpoint(const std::string& path, const Simulation& sim, const RunCheckpoint& meta) {
+void write_run_checkpoint(const std::string& path, const Simulation& sim, const TangentialHistory& h,
+                          const RunCheckpoint& meta) {
   h5::quiet();
   const std::string tmp = path + ".tmp";
   {
@@ -48,7 +49,6 @@ void write_run_checkpoint(const std::string& path, const Simulation& sim, const 
     doubles(g, "inv_inertia", p.inv_inertia, tmp);
     u32s(g, "id", p.id, tmp);
     u32s(g, "removed_ids", sim.removed_ids(), tmp);
-    const TangentialHistory h = sim.export_history();
     h5::Id hg = h5::create_group(file, "history", tmp);
     u64s(hg, "pair_keys", h.pair_keys, tmp);
     vec3s(hg, "pair_shear", h.pair_shear, tmp);

@@ -23,7 +23,12 @@ struct RunCheckpoint {
 };
 
 // Atomic: written beside `path` and renamed over it. Throws IoError.
-void write_run_checkpoint(const std::string& path, const Simulation& sim, const RunCheckpoint& meta);
+// `history` must be Simulation::export_history() taken right BEFORE checkpoint_boundary():
+// after the boundary's rebuild the engine's export drops the wall springs (the touch counts
+// are reset until the next force evaluation; see /work/notes/hopper_requests.md). Before
+// the boundary it is exactly the set of springs that the boundary's rebuild carries over.
+void write_run_checkpoint(const std::string& path, const Simulation& sim, const TangentialHistory& history,
+                          const RunCheckpoint& meta);
 RunCheckpoint read_run_checkpoint(const std::string& path);
 
 }  // namespace hf

@@ -1,0 +1,175 @@
+// `hopperflow run` end to end on a tiny hopper packing (no fill): mass accounting
+// at every discharge record, and a run killed (-9) between checkpoints then resumed
+// gives the same frames, bit for bit, as an uninterrupted run.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <numbers>
+#include <thread>
+
+#include "io/run_file.hpp"
+
+extern char** environ;
+
+namespace hf {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A loose lattice of grains (diameters 0.8 .. 1.0, deterministic) inside a cone of
+// outlet diameter 4, wall 60 degrees, up to z = 7: written as a sample.source CSV.
+std::size_t write_packing(const fs::path& csv) {
+  std::ofstream out(csv);
+  out << "x,y,z,vx,vy,vz,wx,wy,wz,diameter\n" << std::setprecision(17);
+  const double cot = 1 / std::tan(60 * std::numbers::pi / 180);
+  std::size_t n = 0;
+  for (int k = 0; k < 7; ++k)
+    for (int j = -8; j <= 8; ++j)
+      for (int i = -8; i <= 8; ++i) {
+        const double x = 1.05 * i, y = 1.05 * j, z = 0.6 + 1.05 * k;
+        if (std::hypot(x, y) + 0.6 > 2 + (z - 0.6) * cot) continue;
+        const double d = 0.8 + 0.2 * ((i * 7 + j * 13 + k * 5 + 100) % 11) / 10.0;
+        out << x << ',' << y << ',' << z << ",0,0,-1,0,0,0," << d << '\n';
+        ++n;
+      }
+  return n;
+}
+
+void write_config(const fs::path& ini, const fs::path& csv, double duration) {
+  std::ofstream out(ini);
+  out << "[sample]\nsource = " << csv.string() << "\n"
+      << "[world]\nwalls = hopper\n"
+      << "[hopper]\noutlet_diameter = 4\nangle = 60\nheight = 8\nremoval_depth = 1\n"
+      << "[contact]\nkn = 1e4\nkt = 1e4\ndamping_ratio = 0.3\nfriction = 0.3\nwall_friction = 0.3\n"
+      << "[time]\ndt = 1e-4\nduration = " << duration << "\n"
+      << "[output]\ninterval = 0.01\ncoarse_interval = 0.05\nwindow_start = 0.2\nwindow_end = 0.4\n"
+      << "discharge_interval = 0.01\ncheckpoint_interval = 0.1\nprecision = float64\n"
+      << "[run]\nthreads = 1\n";
+}
+
+int run_binary(const std::vector<std::string>& args) {
+  std::string cmd = HOPPERFLOW_BINARY;
+  for (const auto& a : args) cmd += " '" + a + "'";
+  cmd += " --quiet > /dev/null 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& tag) {
+    path = fs::temp_directory_path() / ("hf_" + tag + "_" + std::to_string(::getpid()));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+TEST(RunDischarge, MassPassedPlusMassInsideIsTheInitialMassAtEveryRecord) {
+  TempDir dir("mass");
+  const std::size_t n = write_packing(dir.path / "grains.csv");
+  write_config(dir.path / "run.ini", dir.path / "grains.csv", 1.0);
+  ASSERT_EQ(run_binary({"run", (dir.path / "run.ini").string(), "--out", (dir.path / "out").string()}), 0);
+  RunFileReader r((dir.path / "out" / "run.h5").string());
+  const auto diam = r.grain_diameters();
+  ASSERT_EQ(diam.size(), n);
+  auto mass = [](double d) { return std::numbers::pi / 6 * d * d * d; };
+  double initial = 0;
+  for (double d : diam) initial += mass(d);
+  const auto dis = r.discharge();
+  ASSERT_EQ(dis.time.size(), 101u);  // every 0.01 from 0 to 1
+  // Each frame's grains above z = 0 plus the record's mass passed: the initial mass.
+  std::size_t checked = 0, removed_seen = 0;
+  for (const auto& f : r.frames()) {
+    const auto frame = r.frame(f.index);
+    std::size_t rec = 0;
+    while (rec < dis.time.size() && dis.time[rec] != frame.time) ++rec;
+    ASSERT_LT(rec, dis.time.size()) << "no discharge record at frame time " << frame.time;
+    double inside = 0, inside_grains = 0;
+    for (std::size_t k = 0; k < frame.id.size(); ++k)
+      if (frame.position[k].z() >= 0) inside += mass(diam[frame.id[k]]), inside_grains += 1;
+    EXPECT_NEAR(dis.mass_passed[rec] + inside, initial, 1e-9 * initial) << "t = " << frame.time;
+    EXPECT_EQ(dis.grains_passed[rec] + inside_grains, static_cast<double>(n)) << "t = " << frame.time;
+    if (frame.id.size() < n) ++removed_seen;
+    ++checked;
+  }
+  EXPECT_GT(checked, 20u);
+  EXPECT_GT(removed_seen, 0u) << "no grain was removed below z = -1: the test did not exercise removal";
+  EXPECT_GT(dis.mass_passed.back(), 0.05 * initial);
+  for (std::size_t k = 1; k < dis.time.size(); ++k) EXPECT_GE(dis.grains_passed[k] + 1, dis.grains_passed[k - 1]);
+}
+
+void expect_same_frames(const std::string& a_path, const std::string& b_path) {
+  RunFileReader a(a_path), b(b_path);
+  const auto fa = a.frames(), fb = b.frames();
+  ASSERT_EQ(fa.size(), fb.size());
+  for (std::size_t k = 0; k < fa.size(); ++k) {
+    const auto x = a.frame(fa[k].index), y = b.frame(fb[k].index);
+    ASSERT_EQ(x.time, y.time);
+    ASSERT_EQ(x.id, y.id) << "t = " << x.time;
+    for (std::size_t g = 0; g < x.id.size(); ++g) {
+      ASSERT_EQ(x.position[g], y.position[g]) << "t = " << x.time << " grain " << x.id[g];
+      ASSERT_EQ(x.velocity[g], y.velocity[g]) << "t = " << x.time << " grain " << x.id[g];
+      ASSERT_EQ(x.angular_velocity[g], y.angular_velocity[g]) << "t = " << x.time << " grain " << x.id[g];
+    }
+    ASSERT_EQ(x.coordination, y.coordination) << "t = " << x.time;
+  }
+  const auto da = a.discharge(), db = b.discharge();
+  EXPECT_EQ(da.time, db.time);
+  EXPECT_EQ(da.mass_passed, db.mass_passed);
+}
+
+TEST(RunDischarge, RunKilledBetweenCheckpointsThenResumedGivesTheSameFramesBitwise) {
+  TempDir dir("resume");
+  write_packing(dir.path / "grains.csv");
+  const double duration = 1.5;
+  write_config(dir.path / "run.ini", dir.path / "grains.csv", duration);
+  const std::string ini = (dir.path / "run.ini").string();
+  ASSERT_EQ(run_binary({"run", ini, "--out", (dir.path / "a").string()}), 0);
+
+  // (1) A real kill -9: once the first checkpoint exists, a little later (whenever it lands,
+  // before or after further checkpoints, the resumed frames must be the same).
+  const std::string b_out = (dir.path / "b").string();
+  std::vector<std::string> args = {HOPPERFLOW_BINARY, "run", ini, "--out", b_out, "--quiet"};
+  std::vector<char*> argv;
+  for (auto& s : args) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  pid_t pid;
+  ASSERT_EQ(posix_spawn(&pid, HOPPERFLOW_BINARY, nullptr, nullptr, argv.data(), environ), 0);
+  const fs::path ckpt = fs::path(b_out) / "run.checkpoint.h5";
+  int status = 0;
+  bool exited = false;
+  for (int k = 0; k < 20000 && !exited; ++k) {
+    if (fs::exists(ckpt)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(30));
+      break;
+    }
+    exited = waitpid(pid, &status, WNOHANG) == pid;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  if (!exited) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+  }
+  ASSERT_EQ(run_binary({"run", ini, "--out", b_out, "--resume"}), 0);
+  expect_same_frames((dir.path / "a" / "run.h5").string(), b_out + "/run.h5");
+
+  // (2) Deterministic: a finished run whose last checkpoint (t = 1.4) is older than its last
+  // frames is what a kill between that checkpoint and the end leaves; resume replays from it.
+  const std::string c_out = (dir.path / "c").string();
+  ASSERT_EQ(run_binary({"run", ini, "--out", c_out}), 0);
+  ASSERT_TRUE(fs::exists(fs::path(c_out) / "run.checkpoint.h5"));
+  ASSERT_EQ(run_binary({"run", ini, "--out", c_out, "--resume"}), 0);
+  expect_same_frames((dir.path / "a" / "run.h5").string(), c_out + "/run.h5");
+}
+
+}  // namespace
+}  // namespace hf
