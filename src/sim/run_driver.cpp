@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -140,8 +141,25 @@ void check_run_inputs(const Config& c, bool resume) {
       throw ConfigError("config: world.walls = '" + c.str("world.walls") +
                         "' with sample.source = generate: generated samples are filled into the hopper; accepted: "
                         "world.walls = hopper, or sample.source = PATH.csv");
-    (void)sample_spec_from_config(c);
   }
+  // The discharge's time step against the lightest grain, before any (long) fill.
+  double d_min = 0;
+  if (src == "generate") {
+    const Sample sample = draw_sample(sample_spec_from_config(c));
+    d_min = sample.min;
+  } else {
+    const Particles g = read_grain_csv(src, c.real("sample.density"));
+    if (g.empty()) throw ConfigError("config: sample.source = '" + src + "': no grains in it; accepted: a grain CSV");
+    d_min = 2 * *std::min_element(g.radius.begin(), g.radius.end());
+  }
+  Particles lightest;
+  lightest.add(Vec3::Zero(), d_min, c.real("sample.density"));
+  const SimulationSettings s = settings_from_config(c);
+  const double limit = Simulation::stable_time_step(lightest, s.grain_law, s.wall_law);
+  if (c.real("time.dt") > limit)
+    throw ConfigError("config: time.dt = '" + c.str("time.dt") + "': beyond the stability limit " + fmt(limit) +
+                      " of the lightest grain (diameter " + fmt(d_min) + ") with contact.kn/kt; accepted: (0, " +
+                      fmt(limit) + "]");
 }
 
 RunSummary run_simulation(const RunRequest& req) {
