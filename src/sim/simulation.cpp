@@ -105,7 +105,9 @@ TangentialHistory Simulation::export_history() const {
   for (std::size_t w = 0; w < wall_contacts_.size(); ++w) {
     const auto& wc = wall_contacts_[w];
     for (std::size_t k = 0; k < wc.candidates.grain.size(); ++k)
-      for (int t = 0; t < wc.count[k]; ++t) {
+      // Every slot, not just the touches counted at the last force evaluation:
+      // right after a rebuild the counts are reset but the carried springs are live.
+      for (int t = 0; t < kMaxWallTouches; ++t) {
         const auto& s = wc.shear[k * kMaxWallTouches + t];
         if (s.squaredNorm() > 0) {
           h.wall_keys.push_back(wall_key(w, t, grains_.id[wc.candidates.grain[k]]));
@@ -125,8 +127,6 @@ void Simulation::import_history(const TangentialHistory& h) {
                                  pair_key(grains_.id[pairs_.pair[p].i], grains_.id[pairs_.pair[p].j]));
   for (std::size_t w = 0; w < wall_contacts_.size(); ++w) {
     auto& wc = wall_contacts_[w];
-    // Until the next force evaluation counts the touches, every slot may hold a spring.
-    std::fill(wc.count.begin(), wc.count.end(), kMaxWallTouches);
     for (std::size_t k = 0; k < wc.candidates.grain.size(); ++k)
       for (int t = 0; t < kMaxWallTouches; ++t)
         wc.shear[k * kMaxWallTouches + t] =
