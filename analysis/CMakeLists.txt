@@ -3,3 +3,7 @@ file(GLOB_RECURSE HOPPERFLOW_ANALYSIS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_
 add_library(hopperflow_analysis STATIC ${HOPPERFLOW_ANALYSIS_SOURCES})
 target_include_directories(hopperflow_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hopperflow_analysis PUBLIC hopperflow_lib)
+
+# Synthetic run.h5 writer for the analysis benchmark (docs/ANALYSIS.md "Speed") and figure trials.
+add_executable(hopperflow_synthetic_run ${CMAKE_CURRENT_SOURCE_DIR}/tools/make_synthetic_run.cpp)
+target_link_libraries(hopperflow_synthetic_run PRIVATE hopperflow_analysis)

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -30,7 +31,10 @@ EulerianSeries run_eulerian_pass(const RunFile& run, const HopperGeometry& hoppe
   const std::size_t n_t = frames.size();
   if (n_t == 0) return s;
 
-  EulerianSampler sampler(settings.sampler);
+  // Two samplers, double-buffered: while the team samples frame t, one thread reads frame t + 1 and
+  // builds its neighbour structures, then joins the sampling (dynamic schedule), so no thread idles
+  // through the serial HDF5 read.
+  EulerianSampler samplers[2] = {EulerianSampler(settings.sampler), EulerianSampler(settings.sampler)};
   Frame frame = run.read_frame(frames.front());
   double z_top = free_surface_height(frame, settings.sampler.mls.radius);
   if (!std::isfinite(z_top) || z_top > hopper.height) z_top = hopper.height;
@@ -48,32 +52,49 @@ EulerianSeries run_eulerian_pass(const RunFile& run, const HopperGeometry& hoppe
   }
   const long n_axis = static_cast<long>(n_z), n_total = n_axis + static_cast<long>(n_p * n_pts);
 
+  s.time[0] = frame.time;
+  s.surface[0] = free_surface_height(frame, settings.sampler.mls.radius);
+  samplers[0].set_frame(frame);
+  std::string read_error;
   for (std::size_t t = 0; t < n_t; ++t) {
-    if (t > 0) frame = run.read_frame(frames[t]);
-    s.time[t] = frame.time;
-    s.surface[t] = free_surface_height(frame, settings.sampler.mls.radius);
-    sampler.set_frame(frame);
-#pragma omp parallel for schedule(dynamic, 8)
-    for (long j = 0; j < n_total; ++j) {
-      if (j < n_axis) {
-        const PointValue v = sampler.on_axis(s.axis_z[j]);
-        const std::size_t o = t * n_z + j;
-        s.axis[kAxisSpeed][o] = std::sqrt(v.vx * v.vx + v.vy * v.vy + v.vz * v.vz);
-        s.axis[kAxisVz][o] = v.vz;
-        s.axis[kAxisCoordination][o] = v.coordination;
-        s.axis[kAxisSolidFraction][o] = v.solid_fraction;
-      } else {
-        const std::size_t k = static_cast<std::size_t>(j - n_axis), p = k / n_pts, i = k % n_pts;
-        const double r = s.grid.r[i];
-        const PointValue v = sampler.at(r * cos_t[p], r * sin_t[p], s.grid.z[i]);
-        const std::size_t o = (t * n_p + p) * n_pts + i;
-        s.plane[kPlaneVz][o] = v.vz;
-        s.plane[kPlaneVr][o] = v.vx * cos_t[p] + v.vy * sin_t[p];
-        s.plane[kPlaneSpeed][o] = std::sqrt(v.vx * v.vx + v.vy * v.vy + v.vz * v.vz);
-        s.plane[kPlaneCoordination][o] = v.coordination;
-        s.plane[kPlaneSolidFraction][o] = v.solid_fraction;
+    const EulerianSampler& sampler = samplers[t % 2];
+#pragma omp parallel
+    {
+#pragma omp single nowait
+      if (t + 1 < n_t) {
+        try {
+          const Frame next = run.read_frame(frames[t + 1]);
+          s.time[t + 1] = next.time;
+          s.surface[t + 1] = free_surface_height(next, settings.sampler.mls.radius);
+          samplers[(t + 1) % 2].set_frame(next);
+        } catch (const std::exception& e) {
+          read_error = e.what();
+        }
+      }
+#pragma omp for schedule(dynamic, 8)
+      for (long j = 0; j < n_total; ++j) {
+        if (j < n_axis) {
+          const PointValue v = sampler.on_axis_mls(s.axis_z[j]);
+          const std::size_t o = t * n_z + j;
+          s.axis[kAxisSpeed][o] = std::sqrt(v.vx * v.vx + v.vy * v.vy + v.vz * v.vz);
+          s.axis[kAxisVz][o] = v.vz;
+          s.axis[kAxisCoordination][o] = v.coordination;
+        } else {
+          const std::size_t k = static_cast<std::size_t>(j - n_axis), p = k / n_pts, i = k % n_pts;
+          const double r = s.grid.r[i];
+          const PointValue v = sampler.at(r * cos_t[p], r * sin_t[p], s.grid.z[i]);
+          const std::size_t o = (t * n_p + p) * n_pts + i;
+          s.plane[kPlaneVz][o] = v.vz;
+          s.plane[kPlaneVr][o] = v.vx * cos_t[p] + v.vy * sin_t[p];
+          s.plane[kPlaneSpeed][o] = std::sqrt(v.vx * v.vx + v.vy * v.vy + v.vz * v.vz);
+          s.plane[kPlaneCoordination][o] = v.coordination;
+          s.plane[kPlaneSolidFraction][o] = v.solid_fraction;
+        }
       }
     }
+    if (!read_error.empty()) throw FileError(read_error);
+    const std::vector<double> phi = sampler.axis_solid_fraction(n_z, settings.axis_spacing);
+    std::copy(phi.begin(), phi.end(), s.axis[kAxisSolidFraction].begin() + t * n_z);
     if (settings.progress) settings.progress(t + 1, n_t);
   }
   return s;

@@ -1,6 +1,9 @@
 #include "eulerian_sampler.hpp"
 
+#include <omp.h>
+
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -104,6 +107,7 @@ double kernel_sum(const SortedGrains& g, std::uint32_t begin, std::uint32_t end,
   const double* __restrict gy = g.y.data();
   const double* __restrict gz = g.z.data();
   const double* __restrict gv = g.volume.data();
+#pragma omp simd reduction(+ : phi)
   for (std::uint32_t i = begin; i < end; ++i) {
     const double dx = gx[i] - px, dy = gy[i] - py, dz = gz[i] - pz;
     phi += gv[i] * kernel(dx * dx + dy * dy + dz * dz);
@@ -125,17 +129,96 @@ void EulerianSampler::set_frame(const Frame& frame) {
   axis_sf_.build(frame, settings_.sf_cutoff);
 }
 
+namespace {
+// The candidates of one query copied into one contiguous block, so that the vectorised sums run once
+// over all of them (a cell-list query yields tens of short spans; reducing the 27 vector accumulators
+// after each span cost more than the sums themselves).
+struct CandidateBuffer {
+  SortedGrains g;
+  std::size_t n = 0;
+  void append(const SortedGrains& src, std::uint32_t b, std::uint32_t e, bool mls) {
+    const std::size_t m = e - b;
+    if (g.size() < n + m) g.resize(2 * (n + m));
+    auto copy = [&](const std::vector<double>& from, std::vector<double>& to) {
+      std::copy(from.begin() + b, from.begin() + e, to.begin() + n);
+    };
+    copy(src.x, g.x);
+    copy(src.y, g.y);
+    copy(src.z, g.z);
+    if (mls) {
+      copy(src.vx, g.vx);
+      copy(src.vy, g.vy);
+      copy(src.vz, g.vz);
+      copy(src.coordination, g.coordination);
+    } else {
+      copy(src.volume, g.volume);
+    }
+    n += m;
+  }
+};
+thread_local CandidateBuffer t_buffer;
+}  // namespace
+
 PointValue EulerianSampler::at(double x, double y, double z) const {
   PointValue out{};
   MlsSums sums;
   const double r = settings_.mls.radius, inv_r = 1.0 / r;
-  cells_.for_each_span(x, y, z, r, [&](std::uint32_t b, std::uint32_t e) { sums.add(cells_.grains(), b, e, x, y, z, inv_r); });
+  CandidateBuffer& buf = t_buffer;
+  buf.n = 0;
+  cells_.for_each_span(x, y, z, r, [&](std::uint32_t b, std::uint32_t e) { buf.append(cells_.grains(), b, e, true); });
+  sums.add(buf.g, 0, static_cast<std::uint32_t>(buf.n), x, y, z, inv_r);
   sums.solve(settings_.mls, out);
-  double phi = 0;
-  cells_.for_each_span(x, y, z, settings_.sf_cutoff,
-                       [&](std::uint32_t b, std::uint32_t e) { phi += kernel_sum(cells_.grains(), b, e, x, y, z, kernel_); });
-  out.solid_fraction = phi;
+  buf.n = 0;
+  cells_.for_each_span(x, y, z, settings_.sf_cutoff, [&](std::uint32_t b, std::uint32_t e) { buf.append(cells_.grains(), b, e, false); });
+  out.solid_fraction = kernel_sum(buf.g, 0, static_cast<std::uint32_t>(buf.n), x, y, z, kernel_);
   return out;
+}
+
+PointValue EulerianSampler::on_axis_mls(double z) const {
+  PointValue out{};
+  MlsSums sums;
+  const double r = settings_.mls.radius, inv_r = 1.0 / r;
+  axis_mls_.for_each_span(z, r, [&](std::uint32_t b, std::uint32_t e) { sums.add(axis_mls_.grains(), b, e, 0, 0, z, inv_r); });
+  sums.solve(settings_.mls, out);
+  out.solid_fraction = kNaN;
+  return out;
+}
+
+std::vector<double> EulerianSampler::axis_solid_fraction(std::size_t n, double h) const {
+  std::vector<double> phi(n, 0.0);
+  const SortedGrains& g = axis_sf_.grains();
+  const double d = settings_.sf_cutoff, d2 = d * d, s2 = settings_.sf_sigma * settings_.sf_sigma;
+  const double inv_z = 1.0 / kernel_.normalisation(), step_factor = std::exp(-h * h / s2);
+#pragma omp parallel
+  {
+    const int nt = omp_get_num_threads(), id = omp_get_thread_num();
+    const long k_begin = static_cast<long>(n) * id / nt, k_end = static_cast<long>(n) * (id + 1) / nt;
+    if (k_begin < k_end) {
+      const double z_lo = k_begin * h - d, z_hi = (k_end - 1) * h + d;
+      auto first = std::lower_bound(g.z.begin(), g.z.end(), z_lo) - g.z.begin();
+      for (auto i = static_cast<std::size_t>(first); i < g.size() && g.z[i] <= z_hi; ++i) {
+        const double rho2 = g.x[i] * g.x[i] + g.y[i] * g.y[i];
+        if (rho2 >= d2) continue;
+        const double half = std::sqrt(d2 - rho2), zi = g.z[i];
+        long k0 = static_cast<long>(std::ceil((zi - half) / h)), k1 = static_cast<long>(std::floor((zi + half) / h));
+        // Strictly inside the cut-off, as the point evaluation.
+        while (k0 <= k1 && (k0 * h - zi) * (k0 * h - zi) + rho2 >= d2) ++k0;
+        while (k1 >= k0 && (k1 * h - zi) * (k1 * h - zi) + rho2 >= d2) --k1;
+        k0 = std::max(k0, k_begin);
+        k1 = std::min(k1, k_end - 1);
+        if (k0 > k1) continue;
+        const double u = k0 * h - zi;
+        double gk = g.volume[i] * inv_z * std::exp(-0.5 * (rho2 + u * u) / s2);
+        double q = std::exp(-(2 * u * h + h * h) / (2 * s2));
+        for (long k = k0; k <= k1; ++k) {
+          phi[k] += gk;
+          gk *= q;
+          q *= step_factor;
+        }
+      }
+    }
+  }
+  return phi;
 }
 
 PointValue EulerianSampler::on_axis(double z) const {

@@ -38,6 +38,14 @@ class EulerianSampler {
   void set_frame(const Frame& frame);       // builds the cell list and the axis columns
   PointValue at(double x, double y, double z) const;
   PointValue on_axis(double z) const;       // same result as at(0, 0, z), faster
+  // MLS only (solid_fraction left NaN): for callers that take the solid fraction from axis_solid_fraction.
+  PointValue on_axis_mls(double z) const;
+  // Solid fraction at z_k = k * spacing, k = 0..n-1, on the axis, all at once: the Gaussian separates,
+  // exp(-(rho^2 + dz^2)/2s^2) = exp(-rho^2/2s^2) exp(-dz^2/2s^2), and along a regular grid the second
+  // factor follows the exact recurrence g_{k+1} = g_k q_k, q_{k+1} = q_k exp(-h^2/s^2), so each grain
+  // scatters onto the axis points of its chord with two multiplications per point. Runs in parallel
+  // (each thread owns a range of heights). Same values as on_axis (exact kernel instead of the table).
+  std::vector<double> axis_solid_fraction(std::size_t n, double spacing) const;
   const SamplerSettings& settings() const { return settings_; }
 
  private:

@@ -104,10 +104,13 @@ herr_t collect_attribute(hid_t obj, const char* name, const H5A_info_t*, void* o
       }
       H5Tclose(mem);
     } else {
-      const size_t size = H5Tget_size(type);
+      // One more byte than stored: a null-terminated memory type of the stored size would drop the
+      // last character of a null-padded (h5py-style) string.
+      const size_t size = H5Tget_size(type) + 1;
       std::string buf(size * std::max<hssize_t>(n, 1), '\0');
       hid_t mem = H5Tcopy(H5T_C_S1);
       H5Tset_size(mem, size);
+      H5Tset_strpad(mem, H5T_STR_NULLTERM);
       if (H5Aread(attr, mem, buf.data()) >= 0) value = buf.substr(0, size);
       H5Tclose(mem);
       value = value.substr(0, value.find('\0'));

@@ -23,19 +23,29 @@ class CellList {
   void build(const Frame& frame, double cell_size);
   const SortedGrains& grains() const { return grains_; }
 
+  // Rows whose y-z extent lies beyond the radius are skipped, and each row is cut to the chord of the
+  // sphere, so that the candidates are close to the ball rather than its bounding cube.
   template <class F>
   void for_each_span(double px, double py, double pz, double radius, F&& visit) const {
     if (grains_.size() == 0) return;
-    const int x0 = clamp_x(cell_coord(px - radius, ox_)), x1 = clamp_x(cell_coord(px + radius, ox_));
     const int y0 = clamp(cell_coord(py - radius, oy_), ny_), y1 = clamp(cell_coord(py + radius, oy_), ny_);
     const int z0 = clamp(cell_coord(pz - radius, oz_), nz_), z1 = clamp(cell_coord(pz + radius, oz_), nz_);
-    if (x0 > x1 || y0 > y1 || z0 > z1) return;
-    for (int iz = z0; iz <= z1; ++iz)
+    const double cell = 1.0 / inv_cell_, r2 = radius * radius;
+    for (int iz = z0; iz <= z1; ++iz) {
+      const double lo_z = oz_ + iz * cell, hi_z = lo_z + cell;
+      const double dz = pz < lo_z ? lo_z - pz : (pz > hi_z ? pz - hi_z : 0.0);
       for (int iy = y0; iy <= y1; ++iy) {
+        const double lo_y = oy_ + iy * cell, hi_y = lo_y + cell;
+        const double dy = py < lo_y ? lo_y - py : (py > hi_y ? py - hi_y : 0.0);
+        const double rest = r2 - dy * dy - dz * dz;
+        if (rest < 0 && !(iy == 0 || iy == ny_ - 1 || iz == 0 || iz == nz_ - 1)) continue;
+        const double hx = std::sqrt(rest > 0 ? rest : r2);  // edge rows also hold grains clamped into them
+        const int x0 = clamp_x(cell_coord(px - hx, ox_)), x1 = clamp_x(cell_coord(px + hx, ox_));
         const std::size_t row = static_cast<std::size_t>(nx_) * (iy + static_cast<std::size_t>(ny_) * iz);
         const std::uint32_t b = start_[row + x0], e = start_[row + x1 + 1];
         if (b < e) visit(b, e);
       }
+    }
   }
 
  private:

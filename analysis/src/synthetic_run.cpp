@@ -98,3 +98,40 @@ std::uint16_t dithered_coordination(double c, std::uint32_t grain_id) {
 }
 
 }  // namespace hf::analysis
+
+namespace hf::analysis {
+
+std::size_t write_periodic_run(const std::string& path, const SyntheticRunSpec& spec) {
+  const auto sites = lattice_in_cone(spec.hopper, spec.spacing, spec.jitter, spec.seed, spec.hopper.height, 0.5);
+  const std::size_t n = sites.size();
+  const double window_end = spec.t0 + (spec.frames - 1) * spec.dt;
+  SyntheticRunWriter w(path, synthetic_config(spec.hopper, spec.t0, window_end, spec.dt), std::vector<double>(n, 1.0),
+                       spec.options);
+  DischargeRecord d;
+  for (int k = 0; k * 0.01 <= window_end + 0.01; ++k) {
+    const double t = k * 0.01;
+    d.time.push_back(t);
+    d.mass_passed.push_back(t < 0.5 ? 0 : spec.discharge_rate * (t - 0.5));
+    d.grains_passed.push_back(d.mass_passed.back() / (std::numbers::pi / 6));
+  }
+  w.write_discharge(d);
+  std::vector<std::uint32_t> id(n);
+  std::vector<double> pos(3 * n), vel(3 * n, 0.0);
+  std::vector<std::uint16_t> coord(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    id[i] = static_cast<std::uint32_t>(i);
+    for (int c = 0; c < 3; ++c) pos[3 * i + c] = sites[i][c];
+  }
+  for (int f = 0; f < spec.frames; ++f) {
+    const double t = spec.t0 + f * spec.dt;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double z = sites[i][2];
+      vel[3 * i + 2] = -spec.flow.speed(z, t);
+      coord[i] = dithered_coordination(spec.flow.coordination(z, t), id[i]);
+    }
+    w.write_frame(t, id, pos, vel, coord);
+  }
+  return n;
+}
+
+}  // namespace hf::analysis

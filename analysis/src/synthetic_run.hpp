@@ -68,3 +68,23 @@ struct PeriodicFlow {
 std::uint16_t dithered_coordination(double c, std::uint32_t grain_id);
 
 }  // namespace hf::analysis
+
+namespace hf::analysis {
+
+// A whole synthetic run: grains of diameter 1 on a jittered lattice filling the hopper, static, with
+// velocity and coordination from `flow`; frames every dt from t0 (the window), discharge record at a
+// constant rate `discharge_rate` from t = 0.5 (every 0.01).
+struct SyntheticRunSpec {
+  HopperGeometry hopper{6, 60, 16};
+  double spacing = 1, jitter = 0.15;
+  unsigned seed = 7;
+  int frames = 520;
+  double t0 = 5, dt = 0.002;
+  PeriodicFlow flow;
+  double discharge_rate = 200;
+  SyntheticRunWriter::Options options;
+};
+// Returns the number of grains written.
+std::size_t write_periodic_run(const std::string& path, const SyntheticRunSpec& spec);
+
+}  // namespace hf::analysis

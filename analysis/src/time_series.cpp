@@ -53,19 +53,26 @@ std::vector<double> autocorrelation(SignalView s, std::size_t max_lag) {
 }
 
 Peak dominant_peak(const std::vector<double>& a) {
-  Peak best{kNaN, kNaN};
   const std::size_t n = a.size();
   std::size_t l = 1;
   while (l + 1 < n && std::isfinite(a[l]) && std::isfinite(a[l + 1]) && a[l + 1] <= a[l]) ++l;  // zero-lag decay
+  std::vector<Peak> peaks;
+  double highest = -std::numeric_limits<double>::infinity();
   for (; l + 1 < n; ++l) {
     if (!(std::isfinite(a[l - 1]) && std::isfinite(a[l]) && std::isfinite(a[l + 1]))) continue;
     if (!(a[l] > a[l - 1] && a[l] >= a[l + 1])) continue;
     const double denom = a[l - 1] - 2 * a[l] + a[l + 1];
     const double shift = denom < 0 ? 0.5 * (a[l - 1] - a[l + 1]) / denom : 0.0;
     const double value = a[l] - 0.25 * (a[l - 1] - a[l + 1]) * shift;
-    if (!(value <= best.value)) best = {static_cast<double>(l) + shift, value};
+    peaks.push_back({static_cast<double>(l) + shift, value});
+    highest = std::max(highest, value);
   }
-  return best;
+  // A periodic signal peaks again at every multiple of its period, all about as high: the period is
+  // the first peak that reaches kPeakFraction of the highest one.
+  constexpr double kPeakFraction = 0.8;
+  for (const Peak& p : peaks)
+    if (p.value >= kPeakFraction * highest) return p;
+  return {kNaN, kNaN};
 }
 
 double value_at(const std::vector<double>& a, double lag) {

@@ -29,8 +29,9 @@ struct Peak {
   double lag;    // in samples, refined by a parabola through the three samples around the maximum
   double value;  // the parabola's maximum
 };
-// The dominant non-zero-lag peak: the highest local maximum after the first local minimum of A
-// (the decay of the zero-lag peak). NaN lag when there is none.
+// The dominant non-zero-lag peak: among the local maxima after the first local minimum of A (the
+// decay of the zero-lag peak), the first one at least 0.8 times as high as the highest (so that
+// multiples of the period, as high as the period's own peak, are not taken). NaN lag when none.
 Peak dominant_peak(const std::vector<double>& a);
 
 // Linear interpolation of A at a fractional lag (NaN outside).

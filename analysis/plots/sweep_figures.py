@@ -1,0 +1,114 @@
+#!/usr/bin/python3
+"""Figures of a parametric series (a sweep) from the runs' summary.json files.
+
+usage: /usr/bin/python3 analysis/plots/sweep_figures.py SUMMARY_JSON... --param section.key --out DIR
+                        [--analysis ANALYSIS_H5...]
+
+Four-panel plot against the varied parameter (its value is read from each summary's copied run
+config, key `section.key`): discharge rate; velocity mean +- std and COV at the probe; coordination
+mean +- std and COV at the probe; maximum autocorrelation of velocity and the period where it occurs.
+With analysis.h5 files (--analysis, or analysis.h5 beside each summary.json), also the axial COV
+profiles of velocity and coordination of all runs on one plot. PNG and PDF.
+"""
+import argparse
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+
+from hfplot import Analysis, load_summary, save  # noqa: E402
+
+
+def value(summary, key):
+    v = summary.get(key)
+    return float("nan") if v is None else float(v)
+
+
+def param_value(summary, param, path):
+    cfg = summary.get("config", {})
+    if param not in cfg:
+        sys.exit(f"sweep_figures.py: {path} has no config key '{param}' (keys: {', '.join(sorted(cfg))})")
+    try:
+        return float(cfg[param])
+    except ValueError:
+        sys.exit(f"sweep_figures.py: {path}: config '{param}' = '{cfg[param]}' is not a number")
+
+
+def four_panels(runs, param, out):
+    runs = sorted(runs, key=lambda r: r[0])
+    x = np.array([r[0] for r in runs])
+    s = [r[1] for r in runs]
+    g = lambda k: np.array([value(d, k) for d in s])  # noqa: E731
+    fig, axes = plt.subplots(2, 2, figsize=(11, 8), sharex=True)
+    ax = axes[0, 0]
+    ax.plot(x, g("discharge_rate"), "ko-")
+    ax.set_ylabel("discharge rate [mass/time]")
+    ax.set_title("discharge rate", fontsize=9)
+    for ax, q, name, unit in ((axes[0, 1], "velocity", "velocity magnitude", "D/time"),
+                              (axes[1, 0], "coordination", "coordination number", "contacts")):
+        m, sd, cov = g(f"{q}_mean"), g(f"{q}_std"), g(f"{q}_cov")
+        ax.errorbar(x, m, yerr=sd, fmt="ko-", capsize=3, label="mean $\\pm$ std")
+        ax.set_ylabel(f"{name} at the probe [{unit}]")
+        ax2 = ax.twinx()
+        ax2.plot(x, cov, "rs--", label="COV")
+        ax2.set_ylabel("COV [-]", color="r")
+        ax.set_title(f"{name} at the probe", fontsize=9)
+        ax.legend(fontsize=8, loc="upper left")
+    ax = axes[1, 1]
+    ax.plot(x, g("max_autocorrelation_velocity"), "ko-", label="max autocorrelation")
+    ax.set_ylabel("maximum autocorrelation of velocity [-]")
+    ax2 = ax.twinx()
+    ax2.plot(x, g("period_velocity"), "bs--", label="period")
+    ax2.set_ylabel("period T [time units]", color="b")
+    ax.set_title("periodicity of velocity at the probe", fontsize=9)
+    for a in axes[1]:
+        a.set_xlabel(param)
+    for a in axes.flat:
+        a.grid(alpha=0.3)
+    fig.tight_layout()
+    return save(fig, out, "sweep_four_panels")
+
+
+def cov_profiles(files, param, out):
+    fig, axes = plt.subplots(1, 2, figsize=(10, 5), sharey=True)
+    for path in files:
+        a = Analysis(path)
+        z = a["/grid/axis/z"]
+        lab = f"{param} = {a.config.get(param, '?')}"
+        axes[0].plot(a["/axis/cov/speed"], z, lw=1, label=lab)
+        axes[1].plot(a["/axis/cov/coordination"], z, lw=1, label=lab)
+    axes[0].set_xlabel("COV of velocity magnitude [-]")
+    axes[1].set_xlabel("COV of coordination number [-]")
+    axes[0].set_ylabel("height z on the axis [D]")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    axes[1].legend(fontsize=8)
+    fig.tight_layout()
+    return save(fig, out, "sweep_cov_profiles")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("summaries", nargs="+", help="summary.json of each run")
+    ap.add_argument("--param", required=True, help="the varied config key, e.g. hopper.angle")
+    ap.add_argument("--out", required=True, help="directory for the PNG and PDF files")
+    ap.add_argument("--analysis", nargs="*", default=None,
+                    help="analysis.h5 files for the COV profiles (default: analysis.h5 beside each summary)")
+    args = ap.parse_args(argv)
+    runs = [(param_value(load_summary(p), args.param, p), load_summary(p)) for p in args.summaries]
+    written = four_panels(runs, args.param, args.out)
+    files = args.analysis
+    if files is None:
+        files = [os.path.join(os.path.dirname(os.path.abspath(p)), "analysis.h5") for p in args.summaries]
+        files = [f for f in files if os.path.exists(f)]
+    if files:
+        written += cov_profiles(files, args.param, args.out)
+    for p in written:
+        print(p)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,66 @@
+// The figure scripts run on a small synthetic analysis.h5 and write every figure.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "analysis_output.hpp"
+#include "analyzer.hpp"
+#include "synthetic_run.hpp"
+
+using namespace hf::analysis;
+namespace fs = std::filesystem;
+
+namespace {
+bool python_has_matplotlib() {
+  return std::system("/usr/bin/python3 -c 'import matplotlib, h5py, numpy' >/dev/null 2>&1") == 0;
+}
+}  // namespace
+
+TEST(AnalysisFigures, MakeFiguresAndSweepFiguresWriteEveryPlot) {
+  if (!python_has_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib/h5py/numpy: figure scripts not tested";
+  const fs::path d = fs::temp_directory_path() / ("hf_figures_" + std::to_string(getpid()));
+  fs::create_directories(d);
+  SyntheticRunSpec spec;
+  spec.hopper = {6, 60, 12};
+  spec.frames = 280;
+  spec.flow.period = 0.05;
+  write_periodic_run((d / "run.h5").string(), spec);
+  AnalysisSettings s;
+  s.axis_spacing = 0.1;
+  s.grid_points = 80;
+  s.probe_z = 6;
+  s.max_lag = 0.15;
+  s.sampler.sf_cutoff = 3;
+  s.sampler.sf_sigma = 1;
+  s.threads = 1;
+  AnalysisResult r = analyze_run((d / "run.h5").string(), s);
+  write_analysis_h5(r, (d / "analysis.h5").string());
+  write_summary_json(r, (d / "summary.json").string());
+  // A second "run" of the sweep: same analysis, another value of the varied key.
+  fs::create_directories(d / "b");
+  r.run_config["hopper.angle"] = "70";
+  write_summary_json(r, (d / "b" / "summary.json").string());
+  fs::copy_file(d / "analysis.h5", d / "b" / "analysis.h5");
+
+  const std::string plots = std::string(HOPPERFLOW_SOURCE_DIR) + "/analysis/plots/";
+  ASSERT_EQ(std::system(("/usr/bin/python3 " + plots + "make_figures.py " + (d / "analysis.h5").string() + " --out " +
+                         (d / "figs").string() + " --formats png > /dev/null").c_str()),
+            0);
+  for (const char* name : {"discharge", "mean_maps", "std_maps", "spacetime_raw", "spacetime_normalised",
+                           "autocorrelation_maps", "autocorrelation_profiles", "stacking", "cycle_speed",
+                           "cycle_coordination", "stacked_lines", "arrival_maps", "cov_profiles"})
+  {
+    // PNG only here to keep the test short; the sweep below writes PDF through the same save().
+    const fs::path p = d / "figs" / (std::string(name) + ".png");
+    EXPECT_TRUE(fs::exists(p) && fs::file_size(p) > 1000) << p;
+  }
+  ASSERT_EQ(std::system(("/usr/bin/python3 " + plots + "sweep_figures.py " + (d / "summary.json").string() + " " +
+                         (d / "b" / "summary.json").string() + " --param hopper.angle --out " + (d / "sweep").string() +
+                         " > /dev/null").c_str()),
+            0);
+  for (const char* name : {"sweep_four_panels.png", "sweep_four_panels.pdf", "sweep_cov_profiles.png"})
+    EXPECT_TRUE(fs::exists(d / "sweep" / name)) << name;
+  fs::remove_all(d);
+}
