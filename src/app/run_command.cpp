@@ -7,11 +7,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/progress.hpp"
 #include "core/config.hpp"
 #include "core/log.hpp"
 #include "io/io_error.hpp"
@@ -53,13 +55,6 @@ struct Terminal {
   }
 };
 
-std::string hms(double s) {
-  if (s < 0) return "?";
-  char buf[32];
-  const long t = static_cast<long>(s + 0.5);
-  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
-  return buf;
-}
 
 }  // namespace
 
@@ -145,24 +140,25 @@ int hf::app::run_main(int argc, char** argv) {
     req.config = config;
     req.resume = resume;
     req.stop = &g_stop;
-    const bool tty = isatty(STDERR_FILENO);
+    // One progress line per stage (src/app/progress.hpp: in place on a terminal).
+    std::unique_ptr<hf::app::Progress> bar;
+    std::string bar_stage;
     if (!term.quiet)
       req.progress = [&](const hf::RunProgress& p) {
         std::lock_guard lock(term.mu);
-        char line[256];
-        if (p.stage == "fill")
-          std::snprintf(line, sizeof line, "fill       t = %8.3f  %8.0f steps/s  %zu grains  KE/grain %.3g", p.time,
-                        p.steps_per_second, p.grains, p.ke_per_grain);
-        else
-          std::snprintf(line, sizeof line, "discharge  t = %8.4f / %g  %8.0f steps/s  %zu grains left  ETA %s", p.time,
-                        p.end_time, p.steps_per_second, p.grains, hms(p.eta_seconds).c_str());
-        std::cerr << (tty ? "\r\033[K" : "") << line << (tty ? "" : "\n") << std::flush;
-        term.progress_shown = tty;
+        if (!bar || bar_stage != p.stage) {
+          if (bar) bar->finish();
+          bar = std::make_unique<hf::app::Progress>(p.stage, p.end_time);
+          bar_stage = p.stage;
+        }
+        bar->update(p.time, p.steps, p.grains);
+        term.progress_shown = isatty(STDERR_FILENO);
       };
     const hf::RunSummary s = hf::run_simulation(req);
     {
       std::lock_guard lock(term.mu);
-      term.clear_progress();
+      if (bar) bar->finish();
+      term.progress_shown = false;
     }
     if (s.interrupted) return 130;
     if (!term.quiet) std::cerr << "wrote " << s.output << '\n';

@@ -228,6 +228,7 @@ RunSummary run_simulation(const RunRequest& req) {
             p.grains = n;
             p.ke_per_grain = ke;
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            p.steps = static_cast<std::uint64_t>(std::llround(t / fset.dt));
             p.steps_per_second = wall > 0 ? t / fset.dt / wall : 0;
             req.progress(p);
           };
@@ -351,14 +352,15 @@ RunSummary run_simulation(const RunRequest& req) {
       s += n;
       if (req.stop && req.stop->load()) break;
       const auto now = std::chrono::steady_clock::now();
-      if (req.progress && std::chrono::duration<double>(now - last_report).count() > 0.5) {
+      if (req.progress && std::chrono::duration<double>(now - last_report).count() > 0.25) {
         last_report = now;
         const double wall = std::chrono::duration<double>(now - t0).count();
         RunProgress p;
         p.stage = "discharge";
         p.time = static_cast<double>(s) * dt;
         p.end_time = static_cast<double>(sched.end) * dt;
-        p.steps_per_second = static_cast<double>(s - (ckpt ? ckpt->step : 0)) / wall;
+        p.steps = s - (ckpt ? ckpt->step : 0);
+        p.steps_per_second = static_cast<double>(p.steps) / wall;
         p.grains = sim->grains().size();
         p.eta_seconds = p.steps_per_second > 0 ? static_cast<double>(sched.end - s) / p.steps_per_second : -1;
         req.progress(p);

@@ -20,6 +20,7 @@ struct RunProgress {
   double time = 0;           // simulated time of the stage
   double end_time = 0;       // the stage's end (fill: fill.max_time)
   double steps_per_second = 0;
+  std::uint64_t steps = 0;   // steps of the stage done in this invocation
   std::size_t grains = 0;    // grains left (discharge) or in the fill
   double eta_seconds = -1;   // -1 when unknown
   double ke_per_grain = -1;  // fill only
