@@ -27,7 +27,9 @@ MeanStd mean_std(SignalView s) {
 std::vector<double> normalised(SignalView s) {
   const MeanStd m = mean_std(s);
   std::vector<double> out(s.n, kNaN);
-  if (!(m.std > 0)) return out;
+  // A constant signal carries only round-off (std ~ 1e-16 |mean|): normalising it would blow that
+  // noise up to unit variance, so it counts as having no variance.
+  if (!(m.std > 1e-10 * std::abs(m.mean))) return out;
   for (std::size_t k = 0; k < s.n; ++k)
     if (std::isfinite(s[k])) out[k] = (s[k] - m.mean) / m.std;
   return out;

@@ -18,7 +18,7 @@ struct SignalView {
 };
 
 MeanStd mean_std(SignalView s);
-// (q - mean) / std, NaN where q is missing or the signal has no variance.
+// (q - mean) / std, NaN where q is missing or the signal has no variance (std <= 1e-10 |mean|).
 std::vector<double> normalised(SignalView s);
 
 // A(l) = sum_t q~(t) q~(t + l) / (number of pairs with both samples present), l = 0..max_lag, with q~
