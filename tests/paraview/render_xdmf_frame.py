@@ -1,5 +1,7 @@
 """Opens a hopperflow run.xdmf in ParaView, checks one frame and renders it to PNG.
 
+Prints "checks ok" once the frame's data are verified, then "ok" once the PNG is written.
+
 usage: pvpython --force-offscreen-rendering render_xdmf_frame.py RUN.xdmf FRAME_INDEX EXPECTED_POINTS OUT.png
 
 Checks: the file loads as a time series with at least FRAME_INDEX + 1 time steps; at that time
@@ -45,6 +47,11 @@ def main():
         if arr.GetNumberOfComponents() != comps or arr.GetNumberOfTuples() != n:
             fail("field '%s' has %d x %d values, expected %d x %d" %
                  (name, arr.GetNumberOfTuples(), arr.GetNumberOfComponents(), n, comps))
+    # The data checks are done; the render below needs an X display (Debian's ParaView has
+    # no EGL/OSMesa offscreen path).
+    print("render_xdmf_frame: checks ok: %d points at t = %g with velocity, angular_velocity, coordination, id, "
+          "diameter" % (n, times[index]))
+    sys.stdout.flush()
     view = GetActiveViewOrCreate("RenderView")
     GetAnimationScene().AnimationTime = times[index]
     view.ViewTime = times[index]
