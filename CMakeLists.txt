@@ -45,6 +45,7 @@ file(GLOB_RECURSE HOPPERFLOW_LIB_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/contact/*.cpp ${CMAKE_SOURCE_DIR}/src/walls/*.cpp
   ${CMAKE_SOURCE_DIR}/src/integrate/*.cpp ${CMAKE_SOURCE_DIR}/src/sim/*.cpp
   ${CMAKE_SOURCE_DIR}/src/io/*.cpp ${CMAKE_SOURCE_DIR}/src/validate/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/sweep/*.cpp
   ${CMAKE_SOURCE_DIR}/src/bench/*.cpp)
 add_library(hopperflow_lib STATIC ${HOPPERFLOW_LIB_SOURCES} ${CMAKE_BINARY_DIR}/generated/version.cpp)
 target_include_directories(hopperflow_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${HDF5_INCLUDE_DIRS})
