@@ -220,12 +220,12 @@ void step_rows(const Options& opt, std::vector<Row>& rows, std::ostream& log) {
     row->settled_share = a.share;
     row->settled_steps_per_rebuild = a.steps_per_rebuild;
     // Discharge: the floor removed, every grain started at 3 D/time downwards
-    // (the outlet speed of a hopper a few diameters wide), grains below z = -2
+    // (the outlet speed of a hopper a few diameters wide), grains 0.5 D below the floor
     // removed at rebuilds: the column falls out of the box, every grain moving
     // and some leaving, the broadphase's worst case.
     Particles start = settled_sim.grains();
     for (auto& v : start.velocity) v.z() -= 3.0;
-    s.removal_z = p.box_min.z() - 2.0;
+    s.removal_z = p.box_min.z() - 0.5;
     Simulation discharge(start, s);
     add_box_walls(discharge, p, false);
     const StepResult b = run_steps(discharge, opt.discharge_steps);
