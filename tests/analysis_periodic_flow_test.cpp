@@ -39,85 +39,79 @@ AnalysisSettings fast_settings() {
   return s;
 }
 
-class PeriodicFlowAnalysis : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    path_ = (fs::temp_directory_path() / ("hf_periodic_" + std::to_string(getpid()) + ".h5")).string();
-    write_periodic_run(path_, periodic_spec());
-    result_ = new AnalysisResult(analyze_run(path_, fast_settings()));
-  }
-  static void TearDownTestSuite() {
-    delete result_;
-    fs::remove(path_);
-  }
-  static std::string path_;
-  static AnalysisResult* result_;
-};
-std::string PeriodicFlowAnalysis::path_;
-AnalysisResult* PeriodicFlowAnalysis::result_ = nullptr;
 }  // namespace
 
-TEST_F(PeriodicFlowAnalysis, PeriodsWithinOnePercent) {
-  const double T = periodic_spec().flow.period;
-  EXPECT_NEAR(result_->scalar("period_velocity"), T, 0.01 * T);
-  EXPECT_NEAR(result_->scalar("period_coordination"), T, 0.01 * T);
-  EXPECT_GT(result_->scalar("max_autocorrelation_velocity"), 0.9);
-}
-
-TEST_F(PeriodicFlowAnalysis, VelocityLagsCoordinationByTheImposedFraction) {
-  EXPECT_NEAR(result_->scalar("lag_velocity_coordination"), periodic_spec().flow.lag, 0.02);
-}
-
-TEST_F(PeriodicFlowAnalysis, WaveSpeedAndDirectionAlongTheAxis) {
-  const double c = periodic_spec().flow.wave_speed;
-  EXPECT_NEAR(result_->scalar("wave_speed_axis_max"), c, 0.05 * std::abs(c));
-  EXPECT_NEAR(result_->scalar("wave_speed_axis_min"), c, 0.05 * std::abs(c));
-  EXPECT_EQ(result_->summary_text.at("wave_direction_axis"), "down");
-}
-
-TEST_F(PeriodicFlowAnalysis, HalfPlaneArrivalGradientPointsDown) {
-  // The wave depends on z only: the mean arrival-time gradient is vertical, pointing down.
-  EXPECT_LT(result_->scalar("wave_max_halfplane_direction_z"), -0.99);
-  EXPECT_LT(std::abs(result_->scalar("wave_max_halfplane_direction_r")), 0.1);
-  const double c = std::abs(periodic_spec().flow.wave_speed);
-  EXPECT_NEAR(result_->scalar("wave_max_halfplane_speed"), c, 0.05 * c);
-}
-
-TEST_F(PeriodicFlowAnalysis, NormalisedDiagramsHaveZeroMeanUnitVariancePerHeight) {
-  for (const char* q : {"speed", "coordination"}) {
-    const Dataset& d = result_->at(std::string("/axis/normalised/") + q);
-    const std::size_t n_t = d.dims[0], n_z = d.dims[1];
-    int checked = 0;
-    for (std::size_t k = 0; k < n_z; ++k) {
-      double m = 0, v = 0;
-      std::size_t n = 0;
-      for (std::size_t t = 0; t < n_t; ++t) {
-        const double x = d.data[t * n_z + k];
-        if (std::isfinite(x)) {
-          m += x;
-          v += x * x;
-          ++n;
-        }
-      }
-      if (n < n_t / 2) continue;
-      ++checked;
-      EXPECT_NEAR(m / n, 0, 1e-9) << q << " z index " << k;
-      EXPECT_NEAR(v / n, 1, 1e-9) << q << " z index " << k;
-    }
-    EXPECT_GT(checked, static_cast<int>(n_z / 2));
+// One test for the whole run (ctest starts each test case as its own process: a fixture shared by
+// several cases would repeat the analysis for each).
+TEST(AnalysisPeriodicFlow, TravellingWaveGivesPeriodLagWaveSpeedAndNormalisedDiagrams) {
+  const std::string path = (fs::temp_directory_path() / ("hf_periodic_" + std::to_string(getpid()) + ".h5")).string();
+  write_periodic_run(path, periodic_spec());
+  const AnalysisResult result = analyze_run(path, fast_settings());
+  fs::remove(path);
+  const AnalysisResult* result_ = &result;
+  {
+    SCOPED_TRACE("PeriodsWithinOnePercent");
+    const double T = periodic_spec().flow.period;
+    EXPECT_NEAR(result_->scalar("period_velocity"), T, 0.01 * T);
+    EXPECT_NEAR(result_->scalar("period_coordination"), T, 0.01 * T);
+    EXPECT_GT(result_->scalar("max_autocorrelation_velocity"), 0.9);
   }
-}
-
-TEST_F(PeriodicFlowAnalysis, ProbeStatisticsMatchTheImposedSinusoid) {
-  // Mean of v0 + v1 sin: v0; std: v1 / sqrt 2, reduced slightly by the MLS smoothing over a
-  // wavelength of 28 D (a weighted mean of cos(k dz) over the 5 D support: above 0.93).
-  const auto f = periodic_spec().flow;
-  EXPECT_NEAR(result_->scalar("velocity_mean"), f.speed_mean, 0.01);
-  EXPECT_NEAR(result_->scalar("velocity_std"), f.speed_amplitude / std::sqrt(2.0), 0.07 * f.speed_amplitude / std::sqrt(2.0));
-  EXPECT_NEAR(result_->scalar("coordination_mean"), f.coordination_mean, 0.05);
-  EXPECT_LE(result_->scalar("onset_z_velocity"), result_->scalar("probe_z"));
-  EXPECT_NEAR(result_->scalar("discharge_rate"), periodic_spec().discharge_rate, 1e-9);
-  EXPECT_NEAR(result_->scalar("discharge_r2"), 1.0, 1e-12);
+  {
+    SCOPED_TRACE("VelocityLagsCoordinationByTheImposedFraction");
+    EXPECT_NEAR(result_->scalar("lag_velocity_coordination"), periodic_spec().flow.lag, 0.02);
+  }
+  {
+    SCOPED_TRACE("WaveSpeedAndDirectionAlongTheAxis");
+    const double c = periodic_spec().flow.wave_speed;
+    EXPECT_NEAR(result_->scalar("wave_speed_axis_max"), c, 0.05 * std::abs(c));
+    EXPECT_NEAR(result_->scalar("wave_speed_axis_min"), c, 0.05 * std::abs(c));
+    EXPECT_EQ(result_->summary_text.at("wave_direction_axis"), "down");
+  }
+  {
+    SCOPED_TRACE("HalfPlaneArrivalGradientPointsDown");
+    // The wave depends on z only: the mean arrival-time gradient is vertical, pointing down.
+    EXPECT_LT(result_->scalar("wave_max_halfplane_direction_z"), -0.99);
+    EXPECT_LT(std::abs(result_->scalar("wave_max_halfplane_direction_r")), 0.1);
+    const double c = std::abs(periodic_spec().flow.wave_speed);
+    EXPECT_NEAR(result_->scalar("wave_max_halfplane_speed"), c, 0.05 * c);
+  }
+  {
+    SCOPED_TRACE("NormalisedDiagramsHaveZeroMeanUnitVariancePerHeight");
+    for (const char* q : {"speed", "coordination"}) {
+      const Dataset& d = result_->at(std::string("/axis/normalised/") + q);
+      const std::size_t n_t = d.dims[0], n_z = d.dims[1];
+      int checked = 0;
+      for (std::size_t k = 0; k < n_z; ++k) {
+        double m = 0, v = 0;
+        std::size_t n = 0;
+        for (std::size_t t = 0; t < n_t; ++t) {
+          const double x = d.data[t * n_z + k];
+          if (std::isfinite(x)) {
+            m += x;
+            v += x * x;
+            ++n;
+          }
+        }
+        if (n < n_t / 2) continue;
+        ++checked;
+        EXPECT_NEAR(m / n, 0, 1e-9) << q << " z index " << k;
+        EXPECT_NEAR(v / n, 1, 1e-9) << q << " z index " << k;
+      }
+      EXPECT_GT(checked, static_cast<int>(n_z / 2));
+    }
+  }
+  {
+    SCOPED_TRACE("ProbeStatisticsMatchTheImposedSinusoid");
+    // Mean of v0 + v1 sin: v0; std: v1 / sqrt 2, reduced slightly by the MLS smoothing over a
+    // wavelength of 28 D (a weighted mean of cos(k dz) over the 5 D support: above 0.93).
+    const auto f = periodic_spec().flow;
+    EXPECT_NEAR(result_->scalar("velocity_mean"), f.speed_mean, 0.01);
+    EXPECT_NEAR(result_->scalar("velocity_std"), f.speed_amplitude / std::sqrt(2.0), 0.07 * f.speed_amplitude / std::sqrt(2.0));
+    EXPECT_NEAR(result_->scalar("coordination_mean"), f.coordination_mean, 0.05);
+    EXPECT_LE(result_->scalar("onset_z_velocity"), result_->scalar("probe_z"));
+    EXPECT_NEAR(result_->scalar("discharge_rate"), periodic_spec().discharge_rate, 1e-9);
+    EXPECT_NEAR(result_->scalar("discharge_r2"), 1.0, 1e-12);
+  }
 }
 
 TEST(AnalysisLinearField, HalfPlaneVelocityOfALinearFieldIsExact) {
