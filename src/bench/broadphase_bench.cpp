@@ -292,8 +292,9 @@ int broadphase_main(int argc, char** argv) {
   Options opt;
   po::options_description desc(
       "hopperflow bench broadphase: build/update time, pairs and memory of each broadphase strategy on random\n"
-      "polydisperse packings (random sequential addition, diameters mean 1, lognormal for COV > 0 re-drawn\n"
-      "below 0.2), then the whole-step share of the pair-list rebuilds on a settled box and a discharge.\n"
+      "polydisperse packings (random sequential addition and overlap relaxation to volume fraction 0.5,\n"
+      "diameters mean 1, lognormal for COV > 0 re-drawn"
+      " below 0.2), then the whole-step share of the pair-list rebuilds on a settled box and a discharge.\n"
       "Options");
   std::string all;
   for (auto s : broadphase_strategies()) all += (all.empty() ? "" : ",") + std::string(s);
@@ -304,7 +305,7 @@ int broadphase_main(int argc, char** argv) {
       ("strategies", po::value(&strategy_list)->default_value(all), "comma-separated strategies")
       ("repeats", po::value(&opt.repeats)->default_value(3), "repeats per measurement (median reported), >= 1")
       ("seed", po::value(&opt.seed)->default_value(1), "packing seed")
-      ("skin", po::value(&opt.skin)->default_value(0.2), "neighbour-list skin (D), > 0")
+      ("skin", po::value(&opt.skin)->default_value(0.2, "0.2"), "neighbour-list skin (D), > 0")
       ("move", po::value(&opt.move)->default_value(0.25),
        "update: every grain moved this many skins in a random direction, in (0, 10]")
       ("brute-max-n", po::value(&opt.brute_max_n)->default_value(5000), "brute force only up to this N")
