@@ -1,3 +1,6 @@
+#include <unistd.h>
+
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -30,6 +33,16 @@ void usage(std::ostream& os) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // OpenMP threads that spin at barriers steal the core their partner needs
+  // whenever the machine is shared: measured here on a loaded 2-core machine,
+  // 2 threads ran 5x slower than 1 with spinning, and at the speed of 1 with
+  // sleeping. A step lasts milliseconds, so the few microseconds a sleeping
+  // thread takes to wake are noise. libgomp reads the policy only at start-up,
+  // hence the re-exec; a policy the user set is kept.
+  if (!std::getenv("OMP_WAIT_POLICY")) {
+    setenv("OMP_WAIT_POLICY", "passive", 1);
+    execv("/proc/self/exe", argv);  // returns only on failure: then go on as we are
+  }
   if (argc < 2) {
     usage(std::cerr);
     return 2;
