@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -75,12 +76,15 @@ int hf::app::validate_main(int argc, char** argv) {
     return 2;
   }
   std::vector<hf::validate::ValidationRow> rows;
-  try {
-    for (const auto& c : cases)
+  for (const auto& c : cases) {
+    // A case that cannot run (the engine refused its set-up) is a failed row, not the end of the suite.
+    try {
       for (auto& r : c.run(hf::validate::Effort::Full)) rows.push_back(std::move(r));
-  } catch (const std::exception& e) {
-    std::cerr << "hopperflow validate: " << e.what() << '\n';
-    return 1;
+    } catch (const std::exception& e) {
+      std::cerr << "hopperflow validate: case " << c.name << " could not run: " << e.what() << '\n';
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      rows.push_back({c.name, "could_not_run", nan, nan, nan, nan, false});
+    }
   }
   if (format == "csv")
     print_csv(rows);

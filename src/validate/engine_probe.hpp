@@ -2,9 +2,26 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include <omp.h>
+
 #include "sim/simulation.hpp"
 
 namespace hf::validate {
+
+// Cases of one to a few hundred grains run on one thread: results do not
+// depend on the thread count (the determinism case checks it), and on a
+// shared 2-core machine the OpenMP barriers of a small system cost far more
+// than they save (the 2-grain cases ran 10-20x slower on 2 threads).
+class SingleThread {
+ public:
+  SingleThread() : previous_(omp_get_max_threads()) { omp_set_num_threads(1); }
+  ~SingleThread() { omp_set_num_threads(previous_); }
+  SingleThread(const SingleThread&) = delete;
+  SingleThread& operator=(const SingleThread&) = delete;
+
+ private:
+  int previous_;
+};
 
 // Slot of the grain with this id (slots move at re-ordering; ids do not).
 inline std::size_t slot_of(const Simulation& sim, std::uint32_t id) {

@@ -29,6 +29,7 @@ struct InclineRun {
 };
 
 InclineRun run_incline(const Incline& c, double t1, double t2) {
+  const SingleThread one_thread;
   const double theta = std::atan(c.tan_theta);
   const Vec3 g(kG * std::sin(theta), 0, -kG * std::cos(theta));
   Particles p;

@@ -41,6 +41,7 @@ NormalState normal_state(const Simulation& sim, bool wall) {
 }  // namespace
 
 NormalImpactMeasurement run_normal_impact(const NormalImpactSpec& s) {
+  const SingleThread one_thread;
   const bool wall = s.second_diameter == 0;
   const double m_eff = reduced_mass(s);
   const ImpactPrediction exact = force_zero_impact(m_eff, s.kn, s.damping_ratio, s.approach_speed);

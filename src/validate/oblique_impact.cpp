@@ -27,6 +27,7 @@ ObliqueImpactInput input_of(const ObliqueImpactSpec& s) {
 }  // namespace
 
 ObliqueImpactMeasurement run_oblique_impact(const ObliqueImpactSpec& s) {
+  const SingleThread one_thread;
   const ObliqueImpactInput in = input_of(s);
   const ImpactPrediction normal = force_zero_impact(kMass, s.kn, s.damping_ratio, kNormalSpeed);
   const double dt = normal.duration / s.steps_per_contact;

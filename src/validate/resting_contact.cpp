@@ -14,6 +14,7 @@ namespace hf::validate {
 namespace {
 
 std::vector<ValidationRow> resting_rows(const std::string& name, double diameter) {
+  const SingleThread one_thread;
   const double kn = 1e5, gamma = 0.4, g = 10;
   Particles p;
   p.add(Vec3(0, 0, 0.5 * diameter), diameter, 1.0);  // touching, at rest: it sinks to m g / kn

@@ -1,3 +1,4 @@
+#include "validate/elastic_gas.hpp"
 #include "validate/head_on_impact.hpp"
 #include "validate/inclined_plane.hpp"
 #include "validate/resting_contact.hpp"
@@ -9,7 +10,8 @@ namespace hf::validate {
 
 std::vector<ValidationCase> all_validation_cases() {
   std::vector<ValidationCase> all;
-  for (auto family : {head_on_cases, wall_impact_cases, oblique_impact_cases, resting_contact_cases, inclined_plane_cases})
+  for (auto family : {head_on_cases, wall_impact_cases, oblique_impact_cases, resting_contact_cases, inclined_plane_cases,
+                      elastic_gas_cases, determinism_cases})
     for (auto& c : family()) all.push_back(std::move(c));
   return all;
 }
