@@ -16,8 +16,8 @@ struct NormalImpactSpec {
   double approach_speed = 1;
   // Steps per contact duration. 200: the dashpot-lag error (first order,
   // gamma w0 dt / 2 in the effective damping, see dashpot_lag.hpp) is then
-  // <= 1e-3 in e for gamma <= 0.4, and Verlet's (w0 dt)^2 below 3e-4, so the
-  // table tests the law, not the step; >= 100 is the least for 1e-3 errors.
+  // <= 2.1e-3 in e for gamma <= 0.4 (7e-4 at 0.2), and Verlet's (w0 dt)^2
+  // below 3e-4; at fewer than 100 steps the lag error passes 4e-3.
   int steps_per_contact = 200;
 };
 
