@@ -10,7 +10,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(HOPPERFLOW_NATIVE "Tune for this machine's CPU (-march=native)" ON)
+# Off by default: GCC 12.2 with -march=native (znver3 here) miscompiles a plain
+# struct copy of four doubles in the SLP vectoriser (a contact law copied into
+# the wall law came out as {1e5, 1e5, 1e5, 1e5}; tests/validate_settings_copy_test
+# catches it), and a generic build runs on any x86-64 machine.
+option(HOPPERFLOW_NATIVE "Tune for this machine's CPU (-march=native; see the GCC 12 note above)" OFF)
 option(HOPPERFLOW_TESTS "Build the GoogleTest suite" ON)
 
 find_package(PkgConfig REQUIRED)
