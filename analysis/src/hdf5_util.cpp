@@ -97,6 +97,8 @@ herr_t collect_attribute(hid_t obj, const char* name, const H5A_info_t*, void* o
     if (H5Tis_variable_str(type) > 0) {
       hid_t mem = H5Tcopy(H5T_C_S1);
       H5Tset_size(mem, H5T_VARIABLE);
+      // HDF5 will not convert between character sets: read UTF-8 (the simulator's) as UTF-8.
+      H5Tset_cset(mem, H5Tget_cset(type));
       char* s = nullptr;
       if (n == 1 && H5Aread(attr, mem, &s) >= 0 && s) {
         value = s;
@@ -111,6 +113,7 @@ herr_t collect_attribute(hid_t obj, const char* name, const H5A_info_t*, void* o
       hid_t mem = H5Tcopy(H5T_C_S1);
       H5Tset_size(mem, size);
       H5Tset_strpad(mem, H5T_STR_NULLTERM);
+      H5Tset_cset(mem, H5Tget_cset(type));
       if (H5Aread(attr, mem, buf.data()) >= 0) value = buf.substr(0, size);
       H5Tclose(mem);
       value = value.substr(0, value.find('\0'));
