@@ -9,7 +9,7 @@ scripts/build.sh
 out="runs/demo-$(date +%Y%m%d-%H%M%S)"
 build/hopperflow validate --format table
 build/hopperflow run configs/demo.ini --out "$out"
-build/hopperflow analyze "$out/run.h5" --out "$out/analysis.h5" --summary "$out/summary.json"
+build/hopperflow analyze "$out/run.h5" --out "$out/analysis.h5" --summary "$out/summary.json" --probe-z 10
 /usr/bin/python3 analysis/plots/make_figures.py "$out/analysis.h5" --out "$out/figures"
 echo
 echo "demo done: $out (run.h5, run.xdmf for ParaView, analysis.h5, summary.json, figures/)"

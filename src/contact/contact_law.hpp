@@ -43,10 +43,12 @@ struct ContactForce {
 // slip of this step. When kt|shear| exceeds mu F_n the spring is cut back to
 // the Coulomb cap, so that sliding stores no more than the cap and a reversal
 // of slip un-sticks at once.
-inline ContactForce evaluate_contact(const ContactLaw& law, const ContactKinematics& c, double dt,
-                                     Vec3& shear) {
+// `dashpot` is law.dashpot(m_eff), which the pair loop precomputes per pair at rebuilds.
+inline ContactForce evaluate_contact(const ContactLaw& law, const Vec3& n, double overlap, const Vec3& v_rel,
+                                     double dashpot, double dt, Vec3& shear) {
+  const ContactKinematics c{n, overlap, v_rel, 0.0};
   const double vn = c.v_rel.dot(c.n);  // > 0: separating
-  double fn = law.kn * c.overlap - law.dashpot(c.m_eff) * vn;
+  double fn = law.kn * c.overlap - dashpot * vn;
   if (fn < 0.0) fn = 0.0;
 
   const double s2_before = shear.squaredNorm();
@@ -68,6 +70,11 @@ inline ContactForce evaluate_contact(const ContactLaw& law, const ContactKinemat
     }
   }
   return {fn * c.n + ft, fn, sliding};
+}
+
+inline ContactForce evaluate_contact(const ContactLaw& law, const ContactKinematics& c, double dt,
+                                     Vec3& shear) {
+  return evaluate_contact(law, c.n, c.overlap, c.v_rel, law.dashpot(c.m_eff), dt, shear);
 }
 
 // Relative surface velocity at the contact of i (radius a_i) and j (radius a_j),

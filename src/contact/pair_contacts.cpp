@@ -6,6 +6,7 @@ void PairContacts::reset(std::vector<CandidatePair> sorted_pairs, std::size_t n_
   pair = std::move(sorted_pairs);
   const std::size_t p = pair.size();
   shear.assign(p, Vec3::Zero());
+  dashpot.assign(p, 0.0);
   force.assign(p, Vec3::Zero());
   torque_per_arm.assign(p, Vec3::Zero());
   touching.assign(p, 0);

@@ -14,6 +14,8 @@ namespace hf {
 struct PairContacts {
   std::vector<CandidatePair> pair;
   std::vector<Vec3> shear;          // tangential spring elongation, 0 when apart
+  std::vector<double> dashpot;      // c_n = 2 gamma sqrt(m_eff k_n), fixed per pair between rebuilds
+  // This step's results (zeros for pairs apart).
   std::vector<Vec3> force;          // on i; j gets -force
   std::vector<Vec3> torque_per_arm; // -(n x F_t): torque on i is r_i times it, on j r_j times it
   std::vector<std::uint8_t> touching;

@@ -120,11 +120,15 @@ TangentialHistory Simulation::export_history() const {
   return h;
 }
 
-void Simulation::import_history(const TangentialHistory& h) {
-  if (!pairs_valid_) rebuild_pairs();
+void Simulation::set_pair_springs(const TangentialHistory& h) {
   for (std::size_t p = 0; p < pairs_.size(); ++p)
     pairs_.shear[p] = find_shear(h.pair_keys, h.pair_shear,
                                  pair_key(grains_.id[pairs_.pair[p].i], grains_.id[pairs_.pair[p].j]));
+}
+
+void Simulation::import_history(const TangentialHistory& h) {
+  if (!pairs_valid_) rebuild_pairs();
+  set_pair_springs(h);
   for (std::size_t w = 0; w < wall_contacts_.size(); ++w) {
     auto& wc = wall_contacts_[w];
     for (std::size_t k = 0; k < wc.candidates.grain.size(); ++k)
@@ -174,9 +178,11 @@ void Simulation::rebuild_pairs() {
   std::vector<CandidatePair> pairs;
   neighbors_.rebuild(grains_, pairs);
   pairs_.reset(std::move(pairs), grains_.size());
-  for (std::size_t p = 0; p < pairs_.size(); ++p)
-    pairs_.shear[p] = find_shear(carried.pair_keys, carried.pair_shear,
-                                 pair_key(grains_.id[pairs_.pair[p].i], grains_.id[pairs_.pair[p].j]));
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    const auto [i, j] = pairs_.pair[p];
+    pairs_.dashpot[p] = settings_.grain_law.dashpot(1.0 / (grains_.inv_mass[i] + grains_.inv_mass[j]));
+  }
+  set_pair_springs(carried);
 
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     auto& wc = wall_contacts_[w];
@@ -213,6 +219,8 @@ void Simulation::compute_forces() {
     const double rsum = r[i] + r[j];
     const double dist2 = d.squaredNorm();
     if (dist2 >= rsum * rsum || dist2 == 0.0) {
+      // Unconditional zeros: measured faster than skipping the writes and
+      // weighing by the flag in the gather (streaming stores beat multiplies).
       pairs_.shear[p].setZero();
       pairs_.force[p].setZero();
       pairs_.torque_per_arm[p].setZero();
@@ -221,9 +229,9 @@ void Simulation::compute_forces() {
     }
     const double dist = std::sqrt(dist2);
     const Vec3 n = d / dist;
-    const ContactKinematics c{n, rsum - dist, contact_relative_velocity(v[i], w[i], r[i], v[j], w[j], r[j], n),
-                              1.0 / (inv_m[i] + inv_m[j])};
-    const ContactForce f = evaluate_contact(law, c, dt, pairs_.shear[p]);
+    const ContactForce f =
+        evaluate_contact(law, n, rsum - dist, contact_relative_velocity(v[i], w[i], r[i], v[j], w[j], r[j], n),
+                         pairs_.dashpot[p], dt, pairs_.shear[p]);
     pairs_.force[p] = f.force;
     pairs_.torque_per_arm[p] = -n.cross(f.force - f.normal * n);
     pairs_.touching[p] = 1;

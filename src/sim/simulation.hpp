@@ -110,6 +110,7 @@ class Simulation {
   void remove_fallen();
   void kick(double half_dt);
   void import_history(const TangentialHistory& history);
+  void set_pair_springs(const TangentialHistory& history);
 
   Particles grains_;
   SimulationSettings settings_;
