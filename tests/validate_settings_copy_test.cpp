@@ -1,9 +1,9 @@
 // Contract: copying a contact law into the settings keeps every field. Fails
-// with GCC 12.2 at -march=native on znver3 (the project's default
-// HOPPERFLOW_NATIVE=ON on this machine): the SLP vectoriser folds
+// with GCC 12.2 at -march=native on znver3 (-DHOPPERFLOW_NATIVE=ON on this
+// machine; the default is OFF because of it): the SLP vectoriser folds
 // `wall_law = grain_law` after `grain_law = ContactLaw{1e5, 1e5, 0, 0}` into a
 // broadcast of 1e5, so the wall law gets damping 1e5 and friction 1e5
-// (see /work/notes/engine_bugs.md). The elastic-gas and momentum cases of
+// (reproducer in docs/VALIDATION.md). The elastic-gas and momentum cases of
 // hopperflow validate build their settings this way.
 #include <gtest/gtest.h>
 

@@ -172,9 +172,6 @@ int hf::app::analyze_main(int argc, char** argv) {
     return 2;
   }
 
-  // The frame loop alternates serial HDF5 reads with parallel sampling: idle threads should sleep, not
-  // spin, on a machine whose cores are shared (the caller's OMP_WAIT_POLICY wins).
-  setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
   Progress progress(!quiet);
   s.progress = [&](std::size_t done, std::size_t total) { progress(done, total); };
   const auto t0 = std::chrono::steady_clock::now();
