@@ -8,9 +8,13 @@ namespace hf::validate {
 namespace {
 
 TEST(Determinism, OneAndTwoThreadsBitwiseIdentical) {
+  std::size_t rows = 0;
   for (const auto& c : determinism_cases())
-    for (const auto& r : c.run(Effort::Test))
+    for (const auto& r : c.run(Effort::Test)) {
+      ++rows;
       EXPECT_TRUE(r.pass) << r.case_name << " " << r.quantity << ": " << r.measured << " values differ";
+    }
+  ASSERT_GT(rows, 0u) << "no case ran";
 }
 
 }  // namespace

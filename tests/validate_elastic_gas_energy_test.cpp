@@ -9,10 +9,14 @@ namespace hf::validate {
 namespace {
 
 TEST(ElasticGas, EnergyAndMomentumWithinTolerance) {
+  std::size_t rows = 0;
   for (const auto& c : elastic_gas_cases())
-    for (const auto& r : c.run(Effort::Test))
+    for (const auto& r : c.run(Effort::Test)) {
+      ++rows;
       EXPECT_TRUE(r.pass) << r.case_name << " " << r.quantity << ": measured " << r.measured << " exact " << r.exact
                           << " rel_error " << r.rel_error << " > tolerance " << r.tolerance;
+    }
+  ASSERT_GT(rows, 0u) << "no case ran";
 }
 
 }  // namespace

@@ -36,6 +36,11 @@ double number(const std::map<std::string, std::string>& config, const std::strin
 }  // namespace
 
 HopperGeometry HopperGeometry::from_config(const std::map<std::string, std::string>& config) {
+  // The grid and the wall radius come from the analytic cone's keys, which a mesh run ignores:
+  // analysing it against them would be silently wrong.
+  if (auto m = config.find("hopper.mesh"); m != config.end() && !m->second.empty())
+    throw std::invalid_argument("/config hopper.mesh = '" + m->second +
+                                "': the analysis supports the analytic cone only (hopper.mesh empty)");
   HopperGeometry g;
   g.outlet_diameter = number(config, "hopper.outlet_diameter", 0, 1e6, false);
   g.angle_deg = number(config, "hopper.angle", 0, 90, true);

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <filesystem>
 #include <iostream>
@@ -78,6 +79,10 @@ int hf::app::sweep_main(int argc, char** argv) {
     std::cerr << "hopperflow sweep: " << e.what() << '\n';
     return 2;
   }
+  if (!only.empty() && std::none_of(plan.points.begin(), plan.points.end(), [&](auto& p) { return p.value == only; })) {
+    std::cerr << "hopperflow sweep: --only " << only << ": not one of the sweep's values (" << plan.key << ")\n";
+    return 2;
+  }
   const std::string self = fs::canonical("/proc/self/exe").string();
   std::vector<std::string> summaries;
   int failures = 0;
@@ -95,10 +100,10 @@ int hf::app::sweep_main(int argc, char** argv) {
         ++failures;
         continue;
       }
-      if (!skip_analysis &&
-          run_child({self, "analyze", run_h5.string(), "--out", (fs::path(p.out_dir) / "analysis.h5").string(),
-                     "--summary", summary.string()},
-                    dry_run) != 0) {
+      std::vector<std::string> analyze = {self, "analyze", run_h5.string(), "--out",
+                                          (fs::path(p.out_dir) / "analysis.h5").string(), "--summary", summary.string()};
+      analyze.insert(analyze.end(), plan.analyze_args.begin(), plan.analyze_args.end());
+      if (!skip_analysis && run_child(analyze, dry_run) != 0) {
         ++failures;
         continue;
       }

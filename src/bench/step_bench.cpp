@@ -24,7 +24,13 @@ namespace {
 std::vector<int> parse_int_list(const std::string& s) {
   std::vector<int> out;
   std::stringstream ss(s);
-  for (std::string item; std::getline(ss, item, ',');) out.push_back(std::stoi(item));
+  for (std::string item; std::getline(ss, item, ',');) {
+    std::size_t used = 0;
+    const int t = std::stoi(item, &used);
+    if (used != item.size() || t < 1 || t > 256) throw std::invalid_argument(item);
+    out.push_back(t);
+  }
+  if (out.empty()) throw std::invalid_argument(s);
   return out;
 }
 
@@ -95,6 +101,10 @@ int step_main(int argc, char** argv) {
     std::cerr << "hopperflow bench step: --steps and --repeats must be >= 1, --warmup >= 0, --format table|csv\n";
     return 2;
   }
+  if (!(outlet > 0) || !(angle > 0 && angle < 90) || !(height > 0)) {
+    std::cerr << "hopperflow bench step: --outlet-diameter and --height must be > 0, --angle in (0, 90) degrees\n";
+    return 2;
+  }
   if (!std::filesystem::exists(packing)) {
     std::cerr << "hopperflow bench step: --packing '" << packing << "' does not exist\n";
     return 2;
@@ -103,7 +113,7 @@ int step_main(int argc, char** argv) {
   try {
     threads = parse_int_list(threads_list);
   } catch (const std::exception&) {
-    std::cerr << "hopperflow bench step: --threads '" << threads_list << "': expected e.g. 1,2\n";
+    std::cerr << "hopperflow bench step: --threads '" << threads_list << "': comma-separated counts in [1, 256], e.g. 1,2\n";
     return 2;
   }
 

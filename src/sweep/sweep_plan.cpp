@@ -46,6 +46,7 @@ SweepPlan read_sweep_plan(const std::string& path) {
   if (Config().values().count(plan.key) == 0)
     throw ConfigError("sweep file '" + path + "': sweep.key = '" + plan.key + "' is not a config key");
   plan.out_root = kv.count("out") ? kv["out"] : "runs/sweep_" + fs::path(path).stem().string();
+  if (kv.count("analyze")) plan.analyze_args = split_words(kv["analyze"]);
   const auto common = kv.count("set") ? split_words(kv["set"]) : std::vector<std::string>{};
   for (const auto& value : split_words(need("values"))) {
     SweepPoint p{value, common, (fs::path(plan.out_root) / (plan.key + "=" + value)).string()};
@@ -55,7 +56,7 @@ SweepPlan read_sweep_plan(const std::string& path) {
     plan.points.push_back(std::move(p));
   }
   for (const auto& [k, v] : kv) {
-    const bool known = k == "base" || k == "key" || k == "values" || k == "out" || k == "set" ||
+    const bool known = k == "base" || k == "key" || k == "values" || k == "out" || k == "set" || k == "analyze" ||
                        (k.rfind("set.", 0) == 0 && std::any_of(plan.points.begin(), plan.points.end(), [&](auto& p) {
                           return "set." + p.value == k;
                         }));

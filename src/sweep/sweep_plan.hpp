@@ -12,11 +12,12 @@ struct SweepPoint {
 };
 
 // A sweep file (configs/sweeps/README.md): one [sweep] section with base, key, values,
-// optional set / set.<value>, out. Paths are resolved relative to the sweep file.
+// optional set / set.<value>, analyze, out. Paths are resolved relative to the sweep file.
 struct SweepPlan {
   std::string base_config;
   std::string key;
   std::string out_root;
+  std::vector<std::string> analyze_args;  // sweep.analyze: options for every `hopperflow analyze`
   std::vector<SweepPoint> points;
 };
 
