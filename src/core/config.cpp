@@ -124,7 +124,7 @@ std::string accepted(const ConfigKey& k) {
       for (std::size_t i = 0; i < k.choices.size(); ++i) s += (i ? " | " : "") + k.choices[i];
       return s;
     }
-    case ConfigKey::Kind::Vec3:
+    case ConfigKey::Kind::Vector:
       return "three numbers separated by spaces or commas, e.g. '0 0 -10'";
     case ConfigKey::Kind::Text:
       return "text";
@@ -155,7 +155,7 @@ std::string check(const ConfigKey& k, const std::string& v) {
       for (const auto& c : k.choices)
         if (v == c) return "";
       return accepted(k);
-    case ConfigKey::Kind::Vec3: {
+    case ConfigKey::Kind::Vector: {
       Vec3 x;
       return parse_vec3(v, x) ? "" : accepted(k);
     }
@@ -247,7 +247,7 @@ long long Config::integer(const std::string& key) const {
 Vec3 Config::vec3(const std::string& key) const {
   const ConfigKey& k = key_or_throw(key);
   Vec3 x;
-  if (k.kind != ConfigKey::Kind::Vec3 || !parse_vec3(str(key), x))
+  if (k.kind != ConfigKey::Kind::Vector || !parse_vec3(str(key), x))
     throw ConfigError("config: " + key + " = '" + str(key) + "': not a vector key");
   return x;
 }

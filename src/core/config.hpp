@@ -15,7 +15,7 @@ struct ConfigError : std::runtime_error {
 
 // One key of the schema: `section.key`, its default, what it accepts, what it means (with units).
 struct ConfigKey {
-  enum class Kind { Real, Integer, Choice, Vec3, Text, Path };
+  enum class Kind { Real, Integer, Choice, Vector, Text, Path };  // Vector: three numbers
   std::string name;
   Kind kind;
   std::string default_value;

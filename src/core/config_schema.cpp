@@ -79,7 +79,7 @@ const std::vector<ConfigKey>& Config::schema() {
       real_key("sample.mean_diameter", "1", 0, kInf, MinOpen, "mean grain diameter (D; 1 by the choice of units)"),
       real_key("sample.density", "1", 0, kInf, MinOpen, "grain density (1 by the choice of units)"),
       int_key("sample.seed", "1", 0, kInt63, "seed of the random number generator (same seed, same sample)"),
-      make("world.gravity", Kind::Vec3, "0 0 -10", "gravitational acceleration vector (D, time units; 10 along -z by the choice of units)"),
+      make("world.gravity", Kind::Vector, "0 0 -10", "gravitational acceleration vector (D, time units; 10 along -z by the choice of units)"),
       choice_key("world.walls", "hopper", {"hopper", "none", "box"}, "boundaries: the hopper, none (free grains), or the six planes of world.box"),
       make("world.box", Kind::Text, "-10 -10 -10 10 10 10", "xmin ymin zmin xmax ymax zmax of a box of six planes (D), used when world.walls = box"),
       real_key("hopper.outlet_diameter", "10", 0, kInf, MinOpen, "diameter of the circular outlet (D)"),
