@@ -76,6 +76,24 @@ TEST(AnalysisRunFile, BadHopperKeyIsNamedWithValueAndRange) {
   EXPECT_THROW(HopperGeometry::from_config(cfg), std::invalid_argument);
 }
 
+TEST(AnalysisRunFile, DischargeDatasetsOfDifferentLengthsAreCutToTheCommonPrefix) {
+  // What a kill -9 during a flush leaves: one dataset extended further than the others.
+  const fs::path p = temp_dir() / "torn.h5";
+  {
+    SyntheticRunWriter w(p.string(), synthetic_config({8, 50, 30}, 1, 2, 0.5), {1.0, 1.0});
+    DischargeRecord d;
+    d.time = {0.01, 0.02, 0.03, 0.04, 0.05};
+    d.grains_passed = {0, 1, 2};
+    d.mass_passed = {0, 0.5, 1.0, 1.5};
+    w.write_discharge(d);
+  }
+  const DischargeRecord r = RunFile(p.string()).discharge();
+  EXPECT_EQ(r.time, (std::vector<double>{0.01, 0.02, 0.03}));
+  EXPECT_EQ(r.grains_passed, (std::vector<double>{0, 1, 2}));
+  EXPECT_EQ(r.mass_passed, (std::vector<double>{0, 0.5, 1.0}));
+  fs::remove_all(temp_dir());
+}
+
 TEST(AnalysisRunFile, MissingFileOrGroupIsAnError) {
   EXPECT_THROW(RunFile("/nonexistent/run.h5"), FileError);
   const fs::path p = temp_dir() / "empty.h5";

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/log.hpp"
+
 namespace hf::analysis {
 
 RunFile::RunFile(const std::string& path) : path_(path), file_(open_file_read(path)) {
@@ -56,10 +58,22 @@ DischargeRecord RunFile::discharge() const {
   DischargeRecord r;
   if (!link_exists(file_, "/discharge/time")) return r;
   r.time = read_doubles(file_, "/discharge/time");
-  if (link_exists(file_, "/discharge/grains_passed")) r.grains_passed = read_doubles(file_, "/discharge/grains_passed");
-  if (link_exists(file_, "/discharge/mass_passed")) r.mass_passed = read_doubles(file_, "/discharge/mass_passed");
-  if (r.mass_passed.size() != r.time.size())
-    throw FileError(path_ + ": /discharge/mass_passed and /discharge/time differ in length");
+  if (!link_exists(file_, "/discharge/mass_passed")) throw FileError(path_ + ": missing dataset /discharge/mass_passed");
+  r.mass_passed = read_doubles(file_, "/discharge/mass_passed");
+  const bool counts = link_exists(file_, "/discharge/grains_passed");
+  if (counts) r.grains_passed = read_doubles(file_, "/discharge/grains_passed");
+  // A kill -9 during a flush can leave the datasets extended by different amounts; the records
+  // up to the shortest length are all valid (the simulator writes data before lengths, and its
+  // own reader cuts the same way).
+  std::size_t n = std::min(r.time.size(), r.mass_passed.size());
+  if (counts) n = std::min(n, r.grains_passed.size());
+  if (r.time.size() != n || r.mass_passed.size() != n || (counts && r.grains_passed.size() != n)) {
+    log_warning(path_ + ": /discharge datasets differ in length (interrupted run); using the first " +
+                std::to_string(n) + " records");
+    r.time.resize(n);
+    r.mass_passed.resize(n);
+    if (counts) r.grains_passed.resize(n);
+  }
   return r;
 }
 

@@ -7,11 +7,12 @@
 
 namespace hf {
 
-// A discharge checkpoint (HDF5): everything Simulation::restore needs to continue bit for
-// bit, taken right after Simulation::checkpoint_boundary(): the grains as stored (slot order,
-// force and torque included), the tangential springs, the rebuild counter, removed ids and
-// mass, time and step. The output schedule is a function of the step alone, so the step is
-// the scheduler's whole state. `config_key` ties the checkpoint to the run's config.
+// A discharge checkpoint: everything Simulation::restore needs to continue bit for bit, taken
+// right after Simulation::checkpoint_boundary(): the grains as stored (slot order, force and
+// torque included), the tangential springs, the rebuild counter, removed ids and mass, time and
+// step. The output schedule is a function of the step alone, so the step is the scheduler's
+// whole state. `config_key` ties the checkpoint to the run's config.
+// Stored as an hf::Checkpoint (io/checkpoint.hpp), so runs and stages share one file format.
 struct RunCheckpoint {
   std::string stage = "discharge";
   std::string config_key;
@@ -22,13 +23,11 @@ struct RunCheckpoint {
   Simulation::RestoredState state;
 };
 
-// Atomic: written beside `path` and renamed over it. Throws IoError.
-// `history` must be Simulation::export_history() taken right BEFORE checkpoint_boundary():
-// after the boundary's rebuild the engine's export drops the wall springs (the touch counts
-// are reset until the next force evaluation; see /work/notes/hopper_requests.md). Before
-// the boundary it is exactly the set of springs that the boundary's rebuild carries over.
-void write_run_checkpoint(const std::string& path, const Simulation& sim, const TangentialHistory& history,
-                          const RunCheckpoint& meta);
+// Call right after sim.checkpoint_boundary(). The springs are sim.export_history() taken here,
+// after the boundary's rebuild: exactly the springs that rebuild carried over, which restore()
+// re-imports onto the same rebuild. Atomic (see write_checkpoint). Throws IoError.
+void write_run_checkpoint(const std::string& path, const Simulation& sim, const RunCheckpoint& meta);
+// Throws IoError naming the file when it is missing, not a checkpoint, or lacks a run field.
 RunCheckpoint read_run_checkpoint(const std::string& path);
 
 }  // namespace hf

@@ -326,7 +326,6 @@ RunSummary run_simulation(const RunRequest& req) {
     }
   };
   auto checkpoint = [&](std::uint64_t s) {
-    const TangentialHistory history = sim->export_history();  // before the boundary: see run_checkpoint.hpp
     sim->checkpoint_boundary();
     writer->flush();
     RunCheckpoint meta;
@@ -334,7 +333,7 @@ RunSummary run_simulation(const RunRequest& req) {
     meta.step = s;
     meta.initial_mass = initial_mass;
     meta.initial_grains = initial_grains;
-    write_run_checkpoint(ckpt_path, *sim, history, meta);
+    write_run_checkpoint(ckpt_path, *sim, meta);
   };
 
   std::uint64_t s = sim->step_count();
