@@ -187,10 +187,11 @@ RunSummary run_simulation(const RunRequest& req) {
       throw ConfigError("config: --resume: the config differs from the one of the checkpoint '" + ckpt_path +
                         "' (every key but run.threads must match); accepted: the run's own config and --set values");
     if (!fs::exists(out)) throw ConfigError("config: output.file = '" + out + "': --resume needs the run file");
-  } else if (req.resume) {
-    // Killed before its first checkpoint: nothing to continue, start over (same config, same files).
-    log_warning("resume: no checkpoint '" + ckpt_path + "'; starting the run over");
-    for (const std::string& p : {out, xdmf_path_for(out)}) fs::remove(p);
+  } else if (req.resume && fs::exists(out)) {
+    // Killed before its first checkpoint: starting over would delete the partial output, which
+    // is the user's to delete (earlier results are never overwritten).
+    throw ConfigError("config: output.file = '" + out + "': --resume found no checkpoint '" + ckpt_path +
+                      "' to continue from; remove the run file (and run.xdmf) to start over, or choose another --out");
   }
 
   std::map<std::string, std::string> provenance;
