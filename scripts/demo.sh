@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_dependencies.sh
-scripts/build.sh
+scripts/build.sh hopperflow   # the demo needs the executable only, not the tests
 out="runs/demo-$(date +%Y%m%d-%H%M%S)"
 build/hopperflow validate --format table
 build/hopperflow run configs/demo.ini --out "$out"
