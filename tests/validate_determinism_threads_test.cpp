@@ -2,19 +2,15 @@
 // steps with 1 and 2 OpenMP threads.
 #include <gtest/gtest.h>
 
+#include "validation_rows.hpp"
+
 #include "validate/elastic_gas.hpp"
 
 namespace hf::validate {
 namespace {
 
 TEST(Determinism, OneAndTwoThreadsBitwiseIdentical) {
-  std::size_t rows = 0;
-  for (const auto& c : determinism_cases())
-    for (const auto& r : c.run(Effort::Test)) {
-      ++rows;
-      EXPECT_TRUE(r.pass) << r.case_name << " " << r.quantity << ": " << r.measured << " values differ";
-    }
-  ASSERT_GT(rows, 0u) << "no case ran";
+  expect_every_row_passes(determinism_cases());
 }
 
 }  // namespace

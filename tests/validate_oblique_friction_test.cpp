@@ -2,6 +2,8 @@
 // hopperflow validate (src/validate/oblique_impact.cpp), each quantity within its derived tolerance.
 #include <gtest/gtest.h>
 
+#include "validation_rows.hpp"
+
 #include <cmath>
 
 #include "validate/oblique_impact.hpp"
@@ -10,12 +12,7 @@ namespace hf::validate {
 namespace {
 
 TEST(ObliqueImpact, EveryCaseWithinItsDerivedTolerance) {
-  const auto cases = oblique_impact_cases();
-  ASSERT_FALSE(cases.empty());
-  for (const auto& c : cases)
-    for (const auto& r : c.run(Effort::Test))
-      EXPECT_TRUE(r.pass) << r.case_name << " " << r.quantity << ": measured " << r.measured << " exact " << r.exact
-                          << " rel_error " << r.rel_error << " > tolerance " << r.tolerance;
+  expect_every_row_passes(oblique_impact_cases());
 }
 
 }  // namespace

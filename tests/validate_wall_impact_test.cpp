@@ -1,6 +1,8 @@
 // A sphere on a plane wall at normal incidence through the engine (m_eff = m).
 #include <gtest/gtest.h>
 
+#include "validation_rows.hpp"
+
 #include "validate/head_on_impact.hpp"
 #include "validate/wall_impact.hpp"
 
@@ -10,10 +12,7 @@ namespace {
 TEST(WallNormalImpact, EveryCaseWithinItsDerivedTolerance) {
   const auto cases = wall_impact_cases();
   ASSERT_EQ(cases.size(), kImpactDampingRatios.size());
-  for (const auto& c : cases)
-    for (const auto& r : c.run(Effort::Test))
-      EXPECT_TRUE(r.pass) << r.case_name << " " << r.quantity << ": measured " << r.measured << " exact " << r.exact
-                          << " rel_error " << r.rel_error << " > tolerance " << r.tolerance;
+  expect_every_row_passes(cases);
 }
 
 }  // namespace
