@@ -1,5 +1,7 @@
 #include "walls/analytic_cone_wall.hpp"
 
+#include "walls/single_surface_wall.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -31,34 +33,21 @@ Vec3 AnalyticConeWall::closest_point(const Vec3& x) const {
 
 void AnalyticConeWall::find_candidates(std::span<const Vec3> position, std::span<const double> radius, double pad,
                                        WallCandidates& out) const {
-  out.clear();
-  for (std::size_t k = 0; k < position.size(); ++k) {
-    const double reach = radius[k] + pad;
-    if ((position[k] - closest_point(position[k])).squaredNorm() < reach * reach) {
-      out.grain.push_back(static_cast<std::uint32_t>(k));
-      out.piece_offset.push_back(0);
-    }
-  }
+  single_surface_candidates(position, radius, pad, out,
+                            [this](const Vec3& x) { return (x - closest_point(x)).norm(); });
 }
 
 void AnalyticConeWall::find_touches(std::span<const Vec3> position, std::span<const double> radius,
                                     const WallCandidates& c, std::vector<WallTouch>& touches,
                                     std::vector<std::uint8_t>& count) const {
-  const std::size_t n = c.grain.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::uint32_t g = c.grain[k];
-    const Vec3 d = position[g] - closest_point(position[g]);
+  single_surface_touches(position, radius, c, touches, count, [this](const Vec3& x, double r, WallTouch& t) {
+    const Vec3 d = x - closest_point(x);
     const double dist2 = d.squaredNorm();
-    const double r = radius[g];
-    if (dist2 < r * r && dist2 > 0) {
-      const double dist = std::sqrt(dist2);
-      touches[k * kMaxWallTouches] = {d / dist, r - dist};
-      count[k] = 1;
-    } else {
-      count[k] = 0;
-    }
-  }
+    if (!(dist2 < r * r && dist2 > 0)) return false;
+    const double dist = std::sqrt(dist2);
+    t = {d / dist, r - dist};
+    return true;
+  });
 }
 
 }  // namespace hf

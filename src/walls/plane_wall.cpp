@@ -1,5 +1,7 @@
 #include "walls/plane_wall.hpp"
 
+#include "walls/single_surface_wall.hpp"
+
 #include <stdexcept>
 
 namespace hf {
@@ -11,25 +13,19 @@ PlaneWall::PlaneWall(std::string name, const Vec3& point, const Vec3& normal)
 
 void PlaneWall::find_candidates(std::span<const Vec3> position, std::span<const double> radius, double pad,
                                 WallCandidates& out) const {
-  out.clear();
-  for (std::size_t k = 0; k < position.size(); ++k)
-    if (signed_distance(position[k]) < radius[k] + pad) {
-      out.grain.push_back(static_cast<std::uint32_t>(k));
-      out.piece_offset.push_back(0);
-    }
+  single_surface_candidates(position, radius, pad, out, [this](const Vec3& x) { return signed_distance(x); });
 }
 
 void PlaneWall::find_touches(std::span<const Vec3> position, std::span<const double> radius,
                              const WallCandidates& c, std::vector<WallTouch>& touches,
                              std::vector<std::uint8_t>& count) const {
-  const std::size_t n = c.grain.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::uint32_t g = c.grain[k];
-    const double overlap = radius[g] - signed_distance(position[g]);
-    count[k] = overlap > 0 ? 1 : 0;
-    if (overlap > 0) touches[k * kMaxWallTouches] = {normal_, overlap};
-  }
+  // Signed distance: a grain whose centre went past the plane is still pushed back out along the normal.
+  single_surface_touches(position, radius, c, touches, count, [this](const Vec3& x, double r, WallTouch& t) {
+    const double overlap = r - signed_distance(x);
+    if (overlap <= 0) return false;
+    t = {normal_, overlap};
+    return true;
+  });
 }
 
 }  // namespace hf
