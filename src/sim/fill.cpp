@@ -105,7 +105,7 @@ FillResult run_fill(const std::vector<double>& diameter, const Hopper& hopper, d
   for (;;) {
     sim.advance(fill.check_every);
     r.ke_per_grain = sim.grains().kinetic_energy() / static_cast<double>(n);
-    if (progress) progress(sim.time(), r.ke_per_grain, n);
+    if (progress) progress(sim.time(), r.ke_per_grain, n, sim.step_count());
     if (sim.time() > t_land && r.ke_per_grain < fill.ke_threshold) break;
     if (sim.time() > fill.max_time)
       throw ConfigError("config: fill.max_time = '" + fmt(fill.max_time) +

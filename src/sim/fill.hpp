@@ -43,7 +43,7 @@ struct FillResult {
 Particles place_in_hopper(const std::vector<double>& diameter, const Hopper& hopper, double density,
                           double& lattice_top);
 
-using FillProgress = std::function<void(double time, double ke_per_grain, std::size_t grains)>;
+using FillProgress = std::function<void(double time, double ke_per_grain, std::size_t grains, std::uint64_t steps)>;
 
 FillResult run_fill(const std::vector<double>& diameter, const Hopper& hopper, double density,
                     SimulationSettings settings, const FillSettings& fill, const FillProgress& progress = {});

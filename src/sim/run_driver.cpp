@@ -221,7 +221,7 @@ RunSummary run_simulation(const RunRequest& req) {
         const auto t0 = std::chrono::steady_clock::now();
         FillProgress fp;
         if (req.progress)
-          fp = [&](double t, double ke, std::size_t n) {
+          fp = [&](double t, double ke, std::size_t n, std::uint64_t steps) {
             RunProgress p;
             p.stage = "fill";
             p.time = t;
@@ -229,8 +229,9 @@ RunSummary run_simulation(const RunRequest& req) {
             p.grains = n;
             p.ke_per_grain = ke;
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            p.steps = static_cast<std::uint64_t>(std::llround(t / fset.dt));
-            p.steps_per_second = wall > 0 ? t / fset.dt / wall : 0;
+            // The fill's own step count: its dt (fill.dt, maybe lowered) is not the discharge's.
+            p.steps = steps;
+            p.steps_per_second = wall > 0 ? steps / wall : 0;
             req.progress(p);
           };
         set_world_bounds(fset, Particles{}, hopper, depth);
