@@ -1,6 +1,8 @@
 // A checkpoint must give back exactly the state written (bit for bit), and replacing one must
 // never leave a half-written file under its name.
 #include <gtest/gtest.h>
+
+#include "temp_dir.hpp"
 #include <unistd.h>
 
 #include <cmath>
@@ -16,16 +18,6 @@
 
 namespace {
 namespace fs = std::filesystem;
-
-struct TempDir {
-  fs::path dir;
-  TempDir() {
-    static int counter = 0;
-    dir = fs::temp_directory_path() / ("hf_checkpoint_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(dir);
-  }
-  ~TempDir() { fs::remove_all(dir); }
-};
 
 template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
@@ -63,7 +55,7 @@ hf::Checkpoint sample_checkpoint() {
 
 TEST(Checkpoint, RoundTripIsBitExact) {
   TempDir tmp;
-  const auto path = (tmp.dir / "state.h5").string();
+  const auto path = (tmp.path / "state.h5").string();
   const hf::Checkpoint a = sample_checkpoint();
   hf::write_checkpoint(path, a);
   const hf::Checkpoint b = hf::read_checkpoint(path);
@@ -101,7 +93,7 @@ TEST(Checkpoint, RoundTripIsBitExact) {
 
 TEST(Checkpoint, EmptyStateRoundTrips) {
   TempDir tmp;
-  const auto path = (tmp.dir / "empty.h5").string();
+  const auto path = (tmp.path / "empty.h5").string();
   hf::Checkpoint a;
   a.stage = "fill";
   hf::write_checkpoint(path, a);
@@ -113,7 +105,7 @@ TEST(Checkpoint, EmptyStateRoundTrips) {
 
 TEST(Checkpoint, ReplacingIsAtomicAndLeavesNoTemporary) {
   TempDir tmp;
-  const auto path = (tmp.dir / "state.h5").string();
+  const auto path = (tmp.path / "state.h5").string();
   hf::Checkpoint a = sample_checkpoint();
   hf::write_checkpoint(path, a);
   a.time = 9.5;
@@ -130,7 +122,7 @@ TEST(Checkpoint, ReplacingIsAtomicAndLeavesNoTemporary) {
   inconsistent.history_values.pop_back();
   EXPECT_THROW(hf::write_checkpoint(path, inconsistent), hf::IoError);
   std::size_t files = 0;
-  for (const auto& e : fs::directory_iterator(tmp.dir)) {
+  for (const auto& e : fs::directory_iterator(tmp.path)) {
     ++files;
     EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
   }
@@ -139,7 +131,7 @@ TEST(Checkpoint, ReplacingIsAtomicAndLeavesNoTemporary) {
 
 TEST(Checkpoint, ReadingSomethingElseIsAnErrorNamingTheFile) {
   TempDir tmp;
-  const auto text = (tmp.dir / "notes.h5").string();
+  const auto text = (tmp.path / "notes.h5").string();
   std::ofstream(text) << "not hdf5";
   try {
     hf::read_checkpoint(text);
@@ -148,10 +140,10 @@ TEST(Checkpoint, ReadingSomethingElseIsAnErrorNamingTheFile) {
     EXPECT_EQ(std::string(e.what()).rfind(text + ": ", 0), 0u) << e.what();
   }
   try {
-    hf::read_checkpoint((tmp.dir / "missing.h5").string());
+    hf::read_checkpoint((tmp.path / "missing.h5").string());
     FAIL();
   } catch (const hf::IoError& e) {
-    EXPECT_EQ(std::string(e.what()), (tmp.dir / "missing.h5").string() + ": no such checkpoint");
+    EXPECT_EQ(std::string(e.what()), (tmp.path / "missing.h5").string() + ": no such checkpoint");
   }
 }
 

@@ -2,6 +2,8 @@
 // at every discharge record, and a run killed (-9) between checkpoints then resumed
 // gives the same frames, bit for bit, as an uninterrupted run.
 #include <gtest/gtest.h>
+
+#include "temp_dir.hpp"
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -62,16 +64,6 @@ int run_binary(const std::vector<std::string>& args) {
   const int rc = std::system(cmd.c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
-
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& tag) {
-    path = fs::temp_directory_path() / ("hf_" + tag + "_" + std::to_string(::getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
 
 TEST(RunDischarge, MassPassedPlusMassInsideIsTheInitialMassAtEveryRecord) {
   TempDir dir("mass");

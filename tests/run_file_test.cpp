@@ -1,6 +1,8 @@
 // Contract of run.h5 (DESIGN.md "Output contract"): layout, dtypes, shapes, values, refusal to
 // overwrite, survival of kill -9, truncation on resume.
 #include <gtest/gtest.h>
+
+#include "temp_dir.hpp"
 #include <hdf5.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -18,17 +20,6 @@
 
 namespace {
 namespace fs = std::filesystem;
-
-struct TempDir {
-  fs::path dir;
-  TempDir() {
-    static int counter = 0;
-    dir = fs::temp_directory_path() / ("hf_run_file_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(dir);
-  }
-  ~TempDir() { fs::remove_all(dir); }
-  std::string file(const std::string& name) const { return (dir / name).string(); }
-};
 
 // n grains whose state is a known function of (slot, frame), so any frame can be predicted.
 hf::Particles make_grains(std::size_t n) {
@@ -253,7 +244,7 @@ TEST(RunFile, RefusesToOverwriteAnExistingRunOrXdmf) {
   EXPECT_THROW(hf::RunFileWriter(path2, hf::Config(), p), hf::IoError);
   EXPECT_FALSE(fs::exists(path2));
   // No temporary left behind either.
-  for (const auto& e : fs::directory_iterator(tmp.dir))
+  for (const auto& e : fs::directory_iterator(tmp.path))
     EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
 }
 

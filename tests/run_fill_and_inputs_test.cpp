@@ -3,6 +3,8 @@
 // saved packing, and bad input ends with a message naming key and value, a non-zero
 // exit and nothing earlier overwritten.
 #include <gtest/gtest.h>
+
+#include "temp_dir.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -33,16 +35,6 @@ Result run_binary(const std::string& args, const fs::path& dir) {
   ss << in.rdbuf();
   return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
 }
-
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& tag) {
-    path = fs::temp_directory_path() / ("hf_" + tag + "_" + std::to_string(::getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
 
 // 120 grains, COV 0.3, in a cone L = 3, 60 degrees, inlet at H = 5; soft contacts, strong
 // fill damping so that the fill takes a few thousand steps.

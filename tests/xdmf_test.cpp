@@ -1,6 +1,8 @@
 // run.xdmf must describe run.h5 exactly: every non-empty frame a Polyvertex grid whose
 // DataItems name datasets that exist, with the dims and number types HDF5 reports.
 #include <gtest/gtest.h>
+
+#include "temp_dir.hpp"
 #include <hdf5.h>
 #include <unistd.h>
 
@@ -16,16 +18,6 @@
 namespace {
 namespace fs = std::filesystem;
 namespace pt = boost::property_tree;
-
-struct TempDir {
-  fs::path dir;
-  TempDir() {
-    static int counter = 0;
-    dir = fs::temp_directory_path() / ("hf_xdmf_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(dir);
-  }
-  ~TempDir() { fs::remove_all(dir); }
-};
 
 struct H5Info {
   std::vector<hsize_t> dims;
@@ -114,17 +106,17 @@ TEST(Xdmf, DescribesEveryNonEmptyFrameOfTheRunFile) {
     cfg.set("output.precision", precision);
     hf::Particles p;
     for (int i = 0; i < 7; ++i) p.add(hf::Vec3(i, 0, 0), 1.0);
-    hf::RunFileWriter w((tmp.dir / "run.h5").string(), cfg, p);
-    check_xdmf_matches(tmp.dir, {});  // written at creation, no frames yet
+    hf::RunFileWriter w((tmp.path / "run.h5").string(), cfg, p);
+    check_xdmf_matches(tmp.path, {});  // written at creation, no frames yet
     w.append_frame(0.5, p, std::vector<std::uint16_t>(p.size(), 1));
-    check_xdmf_matches(tmp.dir, {0.5});  // rewritten after each frame
+    check_xdmf_matches(tmp.path, {0.5});  // rewritten after each frame
     p.compact({1, 0, 1, 0, 1, 1, 0});
     w.append_frame(1.0 / 3.0 + 1, p, std::vector<std::uint16_t>(p.size(), 2));
     p.compact(std::vector<char>(p.size(), 0));
     w.append_frame(2.0, p, {});  // empty: left out of the XDMF
     w.close();
-    check_xdmf_matches(tmp.dir, {0.5, 1.0 / 3.0 + 1});
-    for (const auto& e : fs::directory_iterator(tmp.dir))  // temporaries renamed away
+    check_xdmf_matches(tmp.path, {0.5, 1.0 / 3.0 + 1});
+    for (const auto& e : fs::directory_iterator(tmp.path))  // temporaries renamed away
       EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
   }
 }
@@ -136,7 +128,7 @@ TEST(Xdmf, PathBesideTheRunFile) {
 
 TEST(Xdmf, EscapesXmlInNames) {
   TempDir tmp;
-  const auto path = (tmp.dir / "x.xdmf").string();
+  const auto path = (tmp.path / "x.xdmf").string();
   hf::write_xdmf(path, "a&b<c>.h5", {{"/frames/000000", 1.0, 3, 4}});
   pt::ptree tree;
   pt::read_xml(path, tree);
