@@ -11,6 +11,7 @@
 
 #include "app/commands.hpp"
 #include "core/config.hpp"
+#include "sim/run_driver.hpp"
 #include "sweep/sweep_plan.hpp"
 
 namespace po = boost::program_options;
@@ -47,7 +48,8 @@ int hf::app::sweep_main(int argc, char** argv) {
       "only", po::value(&only), "run only the point with this value")(
       "resume", po::bool_switch(&resume), "continue points that have a checkpoint; skip finished ones")(
       "no-analysis", po::bool_switch(&skip_analysis), "runs only: no analyze, no figures")(
-      "set", po::value(&extra_sets)->composing(), "section.key=value for every run (repeatable), e.g. time.duration=7");
+      "set", po::value(&extra_sets)->composing(), "section.key=value for every run (repeatable), e.g. time.duration=7; each point's resulting config "
+      "is checked before any run; not the sweep key, output.file or a key of a point's set.<value>");
   po::options_description hidden;
   hidden.add_options()("sweep", po::value(&sweep_file));
   po::positional_options_description pos;
@@ -73,8 +75,6 @@ int hf::app::sweep_main(int argc, char** argv) {
   hf::SweepPlan plan;
   try {
     plan = hf::read_sweep_plan(sweep_file);
-    hf::Config c = hf::Config::load(plan.base_config);  // the --set values, checked before any run
-    for (const auto& s : extra_sets) c.apply_override(s);
   } catch (const std::exception& e) {
     std::cerr << "hopperflow sweep: " << e.what() << '\n';
     return 2;
@@ -83,17 +83,35 @@ int hf::app::sweep_main(int argc, char** argv) {
     std::cerr << "hopperflow sweep: --only " << only << ": not one of the sweep's values (" << plan.key << ")\n";
     return 2;
   }
+  auto selected = [&](const hf::SweepPoint& p) { return only.empty() || p.value == only; };
+  auto finished = [&](const hf::SweepPoint& p) { return fs::exists(fs::path(p.out_dir) / "summary.json"); };
+  // Every point that will run, with the common --set values, is checked as its run will check it
+  // (config, then the run's own input checks) before the first one starts: a bad combination
+  // refused at point 5 would otherwise come after hours of points 1-4.
+  try {
+    for (const auto& p : plan.points) {
+      if (!selected(p) || (resume && finished(p))) continue;
+      const hf::Config c = hf::resolve_point_config(plan, p, extra_sets);
+      try {
+        hf::check_run_inputs(c, resume && fs::exists(fs::path(p.out_dir) / "run.h5"));
+      } catch (const std::exception& e) {
+        throw hf::ConfigError("sweep point " + plan.key + " = " + p.value + " (run " + c.str("output.file") +
+                              "): " + e.what());
+      }
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "hopperflow sweep: " << e.what() << "\nhopperflow sweep: nothing run\n";
+    return 2;
+  }
   const std::string self = fs::canonical("/proc/self/exe").string();
   std::vector<std::string> summaries;
   int failures = 0;
   for (const auto& p : plan.points) {
-    if (!only.empty() && p.value != only) continue;
+    if (!selected(p)) continue;
     const fs::path run_h5 = fs::path(p.out_dir) / "run.h5", summary = fs::path(p.out_dir) / "summary.json";
-    const bool finished = fs::exists(summary);
-    if (!(resume && finished)) {
+    if (!(resume && finished(p))) {
       std::vector<std::string> args = {self, "run", plan.base_config, "--out", p.out_dir};
-      for (const auto& s : p.sets) args.insert(args.end(), {"--set", s});
-      for (const auto& s : extra_sets) args.insert(args.end(), {"--set", s});
+      for (const auto& s : hf::point_assignments(p, extra_sets)) args.insert(args.end(), {"--set", s});
       if (resume && fs::exists(run_h5)) args.push_back("--resume");
       if (int rc = run_child(args, dry_run); rc != 0) {
         std::cerr << "hopperflow sweep: point " << plan.key << " = " << p.value << " failed (exit " << rc << ")\n";

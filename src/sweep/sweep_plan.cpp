@@ -21,6 +21,17 @@ std::vector<std::string> split_words(const std::string& s) {
   for (std::string w; is >> w;) out.push_back(w);
   return out;
 }
+
+// "section.key" of a "section.key=value" assignment (the whole text when it has no '=').
+std::string assigned_key(const std::string& assignment) {
+  std::string k = assignment.substr(0, assignment.find('='));
+  const auto b = k.find_first_not_of(" \t"), e = k.find_last_not_of(" \t");
+  return b == std::string::npos ? "" : k.substr(b, e - b + 1);
+}
+
+std::string point_name(const SweepPlan& plan, const SweepPoint& p) { return "point " + plan.key + " = " + p.value; }
+
+std::string run_file_of(const SweepPoint& p) { return (fs::path(p.out_dir) / "run.h5").string(); }
 }  // namespace
 
 SweepPlan read_sweep_plan(const std::string& path) {
@@ -48,11 +59,24 @@ SweepPlan read_sweep_plan(const std::string& path) {
   plan.out_root = kv.count("out") ? kv["out"] : "runs/sweep_" + fs::path(path).stem().string();
   if (kv.count("analyze")) plan.analyze_args = split_words(kv["analyze"]);
   const auto common = kv.count("set") ? split_words(kv["set"]) : std::vector<std::string>{};
+  // The sweep gives every point these two itself; an assignment in the file would be replaced unseen.
+  auto refuse_sweep_key = [&](const std::string& where, const std::string& assignment) {
+    const std::string k = assigned_key(assignment);
+    if (k == plan.key || k == "output.file")
+      throw ConfigError("sweep file '" + path + "': " + where + " = '" + assignment + "' assigns " + k +
+                        ", which the sweep sets for each point (" + plan.key + " from sweep.values, output.file in " +
+                        "sweep.out); accepted: assignments of other keys");
+  };
+  for (const auto& s : common) refuse_sweep_key("sweep.set", s);
   for (const auto& value : split_words(need("values"))) {
-    SweepPoint p{value, common, (fs::path(plan.out_root) / (plan.key + "=" + value)).string()};
+    SweepPoint p{value, common, {plan.key, "output.file"}, (fs::path(plan.out_root) / (plan.key + "=" + value)).string()};
     p.sets.push_back(plan.key + "=" + value);
     if (kv.count("set." + value))
-      for (const auto& s : split_words(kv["set." + value])) p.sets.push_back(s);
+      for (const auto& s : split_words(kv["set." + value])) {
+        refuse_sweep_key("sweep.set." + value, s);
+        p.sets.push_back(s);
+        p.own_keys.push_back(assigned_key(s));
+      }
     plan.points.push_back(std::move(p));
   }
   for (const auto& [k, v] : kv) {
@@ -62,12 +86,37 @@ SweepPlan read_sweep_plan(const std::string& path) {
                         }));
     if (!known) throw ConfigError("sweep file '" + path + "': sweep." + k + " is not a sweep key or a listed value");
   }
-  // Every assignment must be one the run accepts; checking now fails before hours of runs.
-  for (const auto& p : plan.points) {
-    Config c = Config::load(plan.base_config);
-    for (const auto& s : p.sets) c.apply_override(s);
-  }
+  // Every point must resolve to a config the run accepts; checking now fails before hours of runs.
+  for (const auto& p : plan.points) resolve_point_config(plan, p, {});
   return plan;
+}
+
+std::vector<std::string> point_assignments(const SweepPoint& point, const std::vector<std::string>& common_sets) {
+  std::vector<std::string> all = point.sets;
+  all.insert(all.end(), common_sets.begin(), common_sets.end());
+  return all;
+}
+
+Config resolve_point_config(const SweepPlan& plan, const SweepPoint& point, const std::vector<std::string>& common_sets) {
+  const std::string name = point_name(plan, point);
+  for (const auto& s : common_sets) {
+    const std::string key = assigned_key(s);
+    if (std::find(point.own_keys.begin(), point.own_keys.end(), key) == point.own_keys.end()) continue;
+    std::string why = key == plan.key       ? "the sweep key, which sweep.values gives each point"
+                      : key == "output.file" ? "set by the sweep to " + run_file_of(point)
+                                             : "given by this point's sweep.set." + point.value + " in the sweep file";
+    std::string own;
+    for (const auto& k : point.own_keys) own += (own.empty() ? "" : ", ") + k;
+    throw ConfigError("sweep " + name + ": --set '" + s + "': " + key + " is " + why +
+                      "; a common --set would replace it at every point; accepted: --set of any key but " + own);
+  }
+  std::vector<std::string> sets = point_assignments(point, common_sets);
+  sets.push_back("output.file=" + run_file_of(point));  // what `hopperflow run --out DIR` adds last
+  try {
+    return Config::load(plan.base_config, sets);
+  } catch (const ConfigError& e) {
+    throw ConfigError("sweep " + name + " (run " + run_file_of(point) + "): " + e.what());
+  }
 }
 
 }  // namespace hf
