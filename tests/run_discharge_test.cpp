@@ -1,9 +1,11 @@
 // `hopperflow run` end to end on a tiny hopper packing (no fill): mass accounting
-// at every discharge record, and a run killed (-9) between checkpoints then resumed
-// gives the same frames, bit for bit, as an uninterrupted run.
+// at every discharge record; a run killed (-9) between checkpoints then resumed, and a
+// run stopped by SIGINT at a step no checkpoint is scheduled at then resumed, give the
+// same frames, bit for bit, as an uninterrupted run.
 #include <gtest/gtest.h>
 
 #include "temp_dir.hpp"
+#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -18,6 +20,7 @@
 #include <thread>
 
 #include "io/run_file.hpp"
+#include "sim/run_checkpoint.hpp"
 
 extern char** environ;
 
@@ -45,7 +48,7 @@ std::size_t write_packing(const fs::path& csv) {
   return n;
 }
 
-void write_config(const fs::path& ini, const fs::path& csv, double duration) {
+void write_config(const fs::path& ini, const fs::path& csv, double duration, double checkpoint_interval = 0.1) {
   std::ofstream out(ini);
   out << "[sample]\nsource = " << csv.string() << "\n"
       << "[world]\nwalls = hopper\n"
@@ -53,7 +56,7 @@ void write_config(const fs::path& ini, const fs::path& csv, double duration) {
       << "[contact]\nkn = 1e4\nkt = 1e4\ndamping_ratio = 0.3\nfriction = 0.3\nwall_friction = 0.3\n"
       << "[time]\ndt = 1e-4\nduration = " << duration << "\n"
       << "[output]\ninterval = 0.01\ncoarse_interval = 0.05\nwindow_start = 0.2\nwindow_end = 0.4\n"
-      << "discharge_interval = 0.01\ncheckpoint_interval = 0.1\nprecision = float64\n"
+      << "discharge_interval = 0.01\ncheckpoint_interval = " << checkpoint_interval << "\nprecision = float64\n"
       << "[run]\nthreads = 1\n";
 }
 
@@ -63,6 +66,32 @@ int run_binary(const std::vector<std::string>& args) {
   cmd += " --quiet > /dev/null 2>&1";
   const int rc = std::system(cmd.c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// `hopperflow run ARGS --quiet` as a child process, not waited for.
+pid_t spawn_run(std::vector<std::string> args) {
+  args.insert(args.begin(), {HOPPERFLOW_BINARY, "run"});
+  args.push_back("--quiet");
+  std::vector<char*> argv;
+  for (auto& s : args) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  // Its warnings (the interruption's) would interleave with the test's output.
+  posix_spawn_file_actions_t quiet;
+  posix_spawn_file_actions_init(&quiet);
+  posix_spawn_file_actions_addopen(&quiet, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, HOPPERFLOW_BINARY, &quiet, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&quiet);
+  return rc == 0 ? pid : -1;
+}
+
+// Polls until `file` exists (true) or the child has exited (false, its status in `status`).
+bool wait_for_file_while_running(pid_t pid, const fs::path& file, int& status) {
+  for (;;) {
+    if (fs::exists(file)) return true;
+    if (waitpid(pid, &status, WNOHANG) == pid) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
 }
 
 TEST(RunDischarge, MassPassedPlusMassInsideIsTheInitialMassAtEveryRecord) {
@@ -122,34 +151,34 @@ void expect_same_frames(const std::string& a_path, const std::string& b_path) {
 TEST(RunDischarge, RunKilledBetweenCheckpointsThenResumedGivesTheSameFramesBitwise) {
   TempDir dir("resume");
   write_packing(dir.path / "grains.csv");
-  const double duration = 1.5;
+  const double duration = 1.5, dt = 1e-4;
   write_config(dir.path / "run.ini", dir.path / "grains.csv", duration);
   const std::string ini = (dir.path / "run.ini").string();
   ASSERT_EQ(run_binary({"run", ini, "--out", (dir.path / "a").string()}), 0);
 
-  // (1) A real kill -9: once the first checkpoint exists, a little later (whenever it lands,
-  // before or after further checkpoints, the resumed frames must be the same).
+  // (1) A real kill -9 a little after the first checkpoint (t = 0.1), before the end.
   const std::string b_out = (dir.path / "b").string();
-  std::vector<std::string> args = {HOPPERFLOW_BINARY, "run", ini, "--out", b_out, "--quiet"};
-  std::vector<char*> argv;
-  for (auto& s : args) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  pid_t pid;
-  ASSERT_EQ(posix_spawn(&pid, HOPPERFLOW_BINARY, nullptr, nullptr, argv.data(), environ), 0);
   const fs::path ckpt = fs::path(b_out) / "run.checkpoint.h5";
+  const pid_t pid = spawn_run({ini, "--out", b_out});
+  ASSERT_GT(pid, 0);
   int status = 0;
-  bool exited = false;
-  for (int k = 0; k < 20000 && !exited; ++k) {
-    if (fs::exists(ckpt)) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(30));
-      break;
-    }
-    exited = waitpid(pid, &status, WNOHANG) == pid;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  if (!exited) {
-    kill(pid, SIGKILL);
-    waitpid(pid, &status, 0);
+  ASSERT_TRUE(wait_for_file_while_running(pid, ckpt, status))
+      << "the run ended before its first checkpoint (status " << status << ")";
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  ASSERT_EQ(kill(pid, SIGKILL), 0);
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
+      << "the kill came too late: the run had ended by itself (status " << status << ")";
+  // It died between a checkpoint and the end: a checkpoint before the end, frames missing.
+  const std::uint64_t end = static_cast<std::uint64_t>(std::llround(duration / dt));
+  const RunCheckpoint at_kill = read_run_checkpoint(ckpt.string());
+  EXPECT_GT(at_kill.step, 0u);
+  EXPECT_LT(at_kill.step, end);
+  {
+    RunFileReader partial(b_out + "/run.h5");
+    const auto frames = partial.frames();
+    ASSERT_FALSE(frames.empty());
+    EXPECT_LT(frames.back().time, duration) << "the killed run had written its last frame";
   }
   ASSERT_EQ(run_binary({"run", ini, "--out", b_out, "--resume"}), 0);
   expect_same_frames((dir.path / "a" / "run.h5").string(), b_out + "/run.h5");
@@ -161,6 +190,43 @@ TEST(RunDischarge, RunKilledBetweenCheckpointsThenResumedGivesTheSameFramesBitwi
   ASSERT_TRUE(fs::exists(fs::path(c_out) / "run.checkpoint.h5"));
   ASSERT_EQ(run_binary({"run", ini, "--out", c_out, "--resume"}), 0);
   expect_same_frames((dir.path / "a" / "run.h5").string(), c_out + "/run.h5");
+}
+
+// SIGINT makes the run checkpoint where it is and exit 130. Before, that checkpoint rebuilt
+// the pair list, a rebuild the uninterrupted run did not make: its frames then differed after
+// the next re-ordering or removal. Scheduled checkpoints at t = 0.7 and 1.4 only, so the stop,
+// sent just after the first, lands at a step none is scheduled at.
+TEST(RunDischarge, RunStoppedBySigintAtAnUnscheduledStepThenResumedGivesTheSameFramesBitwise) {
+  TempDir dir("sigint");
+  write_packing(dir.path / "grains.csv");
+  const double duration = 1.5, dt = 1e-4, checkpoint_interval = 0.7;
+  write_config(dir.path / "run.ini", dir.path / "grains.csv", duration, checkpoint_interval);
+  const std::string ini = (dir.path / "run.ini").string();
+  ASSERT_EQ(run_binary({"run", ini, "--out", (dir.path / "a").string()}), 0);
+
+  const std::string b_out = (dir.path / "b").string();
+  const fs::path ckpt = fs::path(b_out) / "run.checkpoint.h5";
+  const pid_t pid = spawn_run({ini, "--out", b_out});
+  ASSERT_GT(pid, 0);
+  int status = 0;
+  ASSERT_TRUE(wait_for_file_while_running(pid, ckpt, status))
+      << "the run ended before its first checkpoint (status " << status << ")";
+  ASSERT_EQ(kill(pid, SIGINT), 0);
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130)
+      << "the run did not stop on SIGINT with status 130 (status " << status << ")";
+  const std::uint64_t end = static_cast<std::uint64_t>(std::llround(duration / dt));
+  const std::uint64_t every = static_cast<std::uint64_t>(std::llround(checkpoint_interval / dt));
+  const RunCheckpoint at_stop = read_run_checkpoint(ckpt.string());
+  ASSERT_GT(at_stop.step, every) << "the checkpoint is the scheduled one, not the stop's";
+  ASSERT_LT(at_stop.step, end);
+  ASSERT_NE(at_stop.step % every, 0u) << "the stop landed on a scheduled checkpoint step";
+  {
+    RunFileReader partial(b_out + "/run.h5");
+    EXPECT_LT(partial.frames().back().time, duration);
+  }
+  ASSERT_EQ(run_binary({"run", ini, "--out", b_out, "--resume"}), 0);
+  expect_same_frames((dir.path / "a" / "run.h5").string(), b_out + "/run.h5");
 }
 
 }  // namespace

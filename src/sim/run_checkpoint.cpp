@@ -1,5 +1,7 @@
 #include "sim/run_checkpoint.hpp"
 
+#include <stdexcept>
+
 #include "io/checkpoint.hpp"
 #include "io/io_error.hpp"
 
@@ -15,6 +17,8 @@ constexpr const char* kWallKeys = "wall_keys";
 constexpr const char* kRemovedMass = "removed_mass";
 constexpr const char* kInitialMass = "initial_mass";
 constexpr const char* kWallShear = "wall_shear";
+constexpr const char* kPairReference = "pair_reference";
+constexpr const char* kWallSeconds = "wall_seconds";
 // The key is a hash that leaves run.threads out (a resume may change the thread count), so it is
 // not Checkpoint::config_ini, which is a whole config.
 constexpr const char* kConfigKey = "config_key";
@@ -33,6 +37,8 @@ T single(const std::vector<T>& v, const char* name, const std::string& path) {
 }  // namespace
 
 void write_run_checkpoint(const std::string& path, const Simulation& sim, const RunCheckpoint& meta) {
+  if (!sim.pairs_valid())
+    throw std::logic_error(path + ": a checkpoint is taken after a step (the pair list is not built)");
   Checkpoint c;
   c.particles = sim.grains();
   c.time = sim.time();
@@ -47,6 +53,8 @@ void write_run_checkpoint(const std::string& path, const Simulation& sim, const 
   c.vec3_arrays[kWallShear] = std::move(h.wall_shear);
   c.extra[kConfigKey] = meta.config_key;
   c.int_arrays[kRebuilds] = {sim.rebuild_count()};
+  c.vec3_arrays[kPairReference] = sim.pair_reference();
+  c.real_arrays[kWallSeconds] = {meta.wall_seconds};
   c.int_arrays[kInitialGrains] = {meta.initial_grains};
   c.int_arrays[kRemovedIds].assign(sim.removed_ids().begin(), sim.removed_ids().end());
   c.real_arrays[kRemovedMass] = {sim.removed_mass()};
@@ -76,6 +84,15 @@ RunCheckpoint read_run_checkpoint(const std::string& path) {
   if (h.wall_keys.size() != h.wall_shear.size())
     throw IoError(path + ": run checkpoint wall springs: " + std::to_string(h.wall_keys.size()) + " keys and " +
                   std::to_string(h.wall_shear.size()) + " values");
+  // Checkpoints written before the reference was stored were taken right after a rebuild
+  // (the reference was the positions themselves) and count that rebuild.
+  const auto ref = c.vec3_arrays.find(kPairReference);
+  r.state.pair_reference = ref != c.vec3_arrays.end() ? ref->second : c.particles.position;
+  if (r.state.pair_reference.size() != c.particles.size())
+    throw IoError(path + ": run checkpoint pair_reference has " + std::to_string(r.state.pair_reference.size()) +
+                  " positions for " + std::to_string(c.particles.size()) + " grains");
+  const auto ws = c.real_arrays.find(kWallSeconds);
+  if (ws != c.real_arrays.end()) r.wall_seconds = single(ws->second, kWallSeconds, path);
   r.grains = std::move(c.particles);
   return r;
 }

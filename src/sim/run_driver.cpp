@@ -327,8 +327,9 @@ RunSummary run_simulation(const RunRequest& req) {
         writer->append_frame(t, sim->grains(), std::vector<std::uint16_t>(sim->grains().size(), 0));
     }
   };
+  // At any step: the checkpoint keeps what the pair list was built from, so taking one
+  // changes nothing in the run and resuming from it continues bit for bit.
   auto checkpoint = [&](std::uint64_t s) {
-    sim->checkpoint_boundary();
     writer->flush();
     RunCheckpoint meta;
     meta.config_key = key;

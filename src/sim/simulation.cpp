@@ -128,11 +128,12 @@ void Simulation::set_pair_springs(const TangentialHistory& h) {
                                  pair_key(grains_.id[pairs_.pair[p].i], grains_.id[pairs_.pair[p].j]));
 }
 
+// Right after build_pairs (every spring zero).
 void Simulation::import_history(const TangentialHistory& h) {
-  if (!pairs_valid_) rebuild_pairs();
   set_pair_springs(h);
   for (std::size_t w = 0; w < wall_contacts_.size(); ++w) {
     auto& wc = wall_contacts_[w];
+    if (h.wall_keys.empty()) continue;
     for (std::size_t k = 0; k < wc.candidates.grain.size(); ++k)
       for (int t = 0; t < kMaxWallTouches; ++t)
         wc.shear[k * kMaxWallTouches + t] =
@@ -140,18 +141,21 @@ void Simulation::import_history(const TangentialHistory& h) {
   }
 }
 
-void Simulation::checkpoint_boundary() { rebuild_pairs(); }
-
 void Simulation::restore(const RestoredState& s) {
+  if (s.pair_reference.size() != grains_.size())
+    throw std::invalid_argument("restore: " + std::to_string(s.pair_reference.size()) +
+                                " pair-list reference positions for " + std::to_string(grains_.size()) + " grains");
   time_ = s.time;
   step_count_ = s.step_count;
   removed_ids_ = s.removed_ids;
   removed_mass_ = s.removed_mass;
-  // The rebuild below repeats the one checkpoint_boundary() made: the same
-  // re-ordering decision (an identity on already ordered grains), no removal.
-  stats_.rebuilds = s.rebuilds_at_checkpoint - 1;
-  pairs_valid_ = false;
-  rebuild_pairs();
+  stats_.rebuilds = s.rebuilds_at_checkpoint;
+  // The slots are those of the last rebuild (nothing moves them in between), so
+  // the grains at the reference positions are what that rebuild saw after its
+  // removal and re-ordering: the same pairs, dashpots and wall candidates.
+  Particles at_rebuild = grains_;
+  at_rebuild.position = s.pair_reference;
+  build_pairs(at_rebuild);
   import_history(s.history);
 }
 
@@ -176,34 +180,30 @@ void Simulation::rebuild_pairs() {
   remove_fallen();
   if (settings_.reorder_every > 0 && stats_.rebuilds % settings_.reorder_every == 0)
     grains_.permute(morton_order(grains_.position, 1.0));
+  build_pairs(grains_);
+  import_history(carried);
+  ++stats_.rebuilds;
+  stats_.broadphase_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
+void Simulation::build_pairs(const Particles& at) {
   std::vector<CandidatePair> pairs;
-  neighbors_.rebuild(grains_, pairs);
+  neighbors_.rebuild(at, pairs);
   pairs_.reset(std::move(pairs), grains_.size());
-
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     const auto [i, j] = pairs_.pair[p];
     pairs_.dashpot[p] = settings_.grain_law.dashpot(1.0 / (grains_.inv_mass[i] + grains_.inv_mass[j]));
   }
-  set_pair_springs(carried);
-
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     auto& wc = wall_contacts_[w];
-    walls_[w]->find_candidates(grains_.position, grains_.radius, 0.5 * neighbors_.skin(), wc.candidates);
+    walls_[w]->find_candidates(at.position, at.radius, 0.5 * neighbors_.skin(), wc.candidates);
     wc.reset_sizes(pairs_.blocks());
-    if (!carried.wall_keys.empty())
-      for (std::size_t k = 0; k < wc.candidates.grain.size(); ++k)
-        for (int t = 0; t < kMaxWallTouches; ++t)
-          wc.shear[k * kMaxWallTouches + t] =
-              find_shear(carried.wall_keys, carried.wall_shear, wall_key(w, t, grains_.id[wc.candidates.grain[k]]));
   }
   coordination_.assign(grains_.size(), 0);
   position_radius_.resize(grains_.size());
   for (std::size_t g = 0; g < grains_.size(); ++g) position_radius_[g] = {grains_.position[g], grains_.radius[g]};
   pairs_valid_ = true;
-  ++stats_.rebuilds;
   stats_.pairs = pairs_.size();
-  stats_.broadphase_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void Simulation::compute_forces(double half_kick) {

@@ -81,23 +81,29 @@ class Simulation {
 
   const SimulationStats& stats() const { return stats_; }
 
-  // Checkpoints. A checkpoint is taken right after checkpoint_boundary(),
-  // which rebuilds the pair list (removal, re-ordering) so that the saved slot
-  // order is one a resumed run reproduces; the grains are saved as they are
-  // (with force and torque: the first half-kick after resuming needs them),
-  // with the springs and the counters below. restore() on a Simulation made
-  // from those grains continues bit for bit.
-  void checkpoint_boundary();
+  // Checkpoints, at any step: the grains as they are (slot order, force and
+  // torque: the first half-kick after resuming needs them), the springs, the
+  // counters below and the positions the pair list was built from. restore()
+  // on a Simulation made from those grains (walls added) rebuilds that very
+  // pair list and its wall candidates from those positions, without removal or
+  // re-ordering, so the Verlet criterion, the next rebuild and everything after
+  // continue bit for bit as if the run had not stopped.
   TangentialHistory export_history() const;  // live springs, keyed by grain ids
   std::uint64_t rebuild_count() const { return stats_.rebuilds; }
+  // False before the first step and after invalidate_pairs(): no checkpoint then.
+  bool pairs_valid() const { return pairs_valid_; }
+  // Positions by slot at the last rebuild.
+  const std::vector<Vec3>& pair_reference() const { return neighbors_.reference(); }
   struct RestoredState {
     double time = 0;
     std::uint64_t step_count = 0;
     std::uint64_t rebuilds_at_checkpoint = 0;
+    std::vector<Vec3> pair_reference;  // by slot, one per grain
     TangentialHistory history;
     std::vector<std::uint32_t> removed_ids;
     double removed_mass = 0;
   };
+  // Throws std::invalid_argument unless pair_reference holds one position per grain.
   void restore(const RestoredState& state);
 
   // The largest stable dt for these grains and laws, and the contact duration
@@ -107,6 +113,10 @@ class Simulation {
 
  private:
   void rebuild_pairs();
+  // The pair list, dashpots and wall candidates of `at_rebuild` (grains_, or
+  // grains_ at the positions of their last rebuild), springs zeroed; the pair
+  // loop starts from the current positions.
+  void build_pairs(const Particles& at_rebuild);
   // Forces and torques at the current state; then, unless half_kick is 0,
   // v += half_kick F/m and w += half_kick T/I.
   void compute_forces(double half_kick);
