@@ -41,9 +41,11 @@ const char* kUsage =
     "                           still has everything)\n"
     "  --help                   this text\n"
     "\n"
-    "SIGINT/SIGTERM: the run writes a checkpoint at the current step, closes its files and\n"
-    "exits with status 130; --resume continues it. Exit status 2: bad input (the message names\n"
-    "the key, the value and what is accepted; nothing written before is overwritten).\n\n";
+    "SIGINT/SIGTERM: the run (in its fill or its discharge) writes a checkpoint at the current\n"
+    "step, closes its files and exits with status 130; --resume continues it bit for bit, as\n"
+    "from the checkpoints written every output.checkpoint_interval (fill time in the fill).\n"
+    "Exit status 2: bad input (the message names the key, the value and what is accepted;\n"
+    "nothing written before is overwritten).\n\n";
 
 struct Terminal {
   bool quiet = false;

@@ -8,6 +8,7 @@
 
 #include "core/log.hpp"
 #include "core/number_text.hpp"
+#include "io/io_error.hpp"
 
 namespace hf {
 
@@ -65,7 +66,8 @@ Particles place_in_hopper(const std::vector<double>& diameter, const Hopper& hop
 }
 
 FillResult run_fill(const std::vector<double>& diameter, const Hopper& hopper, double density,
-                    SimulationSettings settings, const FillSettings& fill, const FillProgress& progress) {
+                    SimulationSettings settings, const FillSettings& fill, const FillProgress& progress,
+                    const FillCheckpoints& checkpoints) {
   const auto t0 = std::chrono::steady_clock::now();
   double lattice_top = 0;
   Particles grains = place_in_hopper(diameter, hopper, density, lattice_top);
@@ -87,24 +89,67 @@ FillResult run_fill(const std::vector<double>& diameter, const Hopper& hopper, d
   log_info("fill: " + std::to_string(n) + " grains on an FCC lattice up to z = " + fmt(lattice_top) +
            " (hopper inlet at " + fmt(hopper.top()) + "), dt " + fmt(r.dt) + ", drag " + fmt(fill.damping));
 
-  Simulation sim(std::move(grains), settings);
+  const RunCheckpoint* resume = checkpoints.resume_from;
+  if (resume && resume->grains.size() != n)
+    throw IoError(checkpoints.path + ": fill checkpoint of " + std::to_string(resume->grains.size()) +
+                  " grains for a fill of " + std::to_string(n));
+  // The lattice is placed again on a resume: lattice_top decides the walls and the landing time.
+  Simulation sim(resume ? resume->grains : std::move(grains), settings);
   sim.add_wall(hopper.wall());
   sim.add_wall(Hopper::plug());
   if (lattice_top + d_max > hopper.top()) sim.add_wall(hopper.extension(lattice_top + 2 * d_max + 1));
+  const double earlier_wall_seconds = resume ? resume->wall_seconds : 0;
+  if (resume) {
+    sim.restore(resume->state);
+    log_info("fill: resuming from the checkpoint at step " + std::to_string(sim.step_count()) + " (fill time " +
+             fmt(sim.time()) + ")");
+  }
+  auto wall_seconds = [&] {
+    return earlier_wall_seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  auto checkpoint_now = [&] {
+    RunCheckpoint meta;
+    meta.stage = "fill";
+    meta.config_key = checkpoints.config_key;
+    meta.step = sim.step_count();
+    meta.initial_grains = n;
+    meta.wall_seconds = wall_seconds();
+    write_run_checkpoint(checkpoints.path, sim, meta);
+  };
+  const bool checkpointing = !checkpoints.path.empty();
+  const std::uint64_t checkpoint_every =
+      checkpointing ? std::max<std::uint64_t>(1, std::llround(checkpoints.interval / r.dt)) : 0;
 
   // Do not judge the energy before the highest grain can have landed (all start at rest).
   const double g = settings.gravity.norm();
   const double t_land = std::sqrt(2 * (lattice_top + d_max) / std::max(g, 1e-300));
+  // Energy checks every check_every steps and checkpoints every checkpoint_every, both counted
+  // from step 0, so a resumed fill checks where the uninterrupted one does. At a step with both,
+  // the check comes first: a checkpoint holds a step whose events are done.
   for (;;) {
-    sim.advance(fill.check_every);
-    r.ke_per_grain = sim.grains().kinetic_energy() / static_cast<double>(n);
-    if (progress) progress(sim.time(), r.ke_per_grain, n, sim.step_count());
-    if (sim.time() > t_land && r.ke_per_grain < fill.ke_threshold) break;
-    if (sim.time() > fill.max_time)
-      throw ConfigError("config: fill.max_time = '" + fmt(fill.max_time) +
-                        "': the packing did not settle (kinetic energy per grain " + fmt(r.ke_per_grain) +
-                        " > fill.ke_threshold " + fmt(fill.ke_threshold) +
-                        "); accepted: a longer time, or raise fill.damping / fill.ke_threshold");
+    const std::uint64_t s = sim.step_count();
+    std::uint64_t next = (s / fill.check_every + 1) * fill.check_every;
+    if (checkpointing) next = std::min(next, (s / checkpoint_every + 1) * checkpoint_every);
+    sim.advance(next - s);
+    if (next % fill.check_every == 0) {
+      r.ke_per_grain = sim.grains().kinetic_energy() / static_cast<double>(n);
+      if (progress) progress(sim.time(), r.ke_per_grain, n, sim.step_count());
+      if (sim.time() > t_land && r.ke_per_grain < fill.ke_threshold) break;
+      if (sim.time() > fill.max_time)
+        throw ConfigError("config: fill.max_time = '" + fmt(fill.max_time) +
+                          "': the packing did not settle (kinetic energy per grain " + fmt(r.ke_per_grain) +
+                          " > fill.ke_threshold " + fmt(fill.ke_threshold) +
+                          "); accepted: a longer time, or raise fill.damping / fill.ke_threshold");
+    }
+    const bool stop = checkpointing && checkpoints.stop && checkpoints.stop->load();
+    if (checkpointing && (stop || next % checkpoint_every == 0)) checkpoint_now();
+    if (stop) {
+      r.interrupted = true;
+      r.time = sim.time();
+      r.steps = sim.step_count();
+      r.wall_seconds = wall_seconds();
+      return r;
+    }
   }
   r.time = sim.time();
   r.steps = sim.step_count();
@@ -122,7 +167,7 @@ FillResult run_fill(const std::vector<double>& diameter, const Hopper& hopper, d
     }
     r.grains.add(s.position[k], 2 * s.radius[k], density, s.velocity[k], s.angular_velocity[k]);
   }
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.wall_seconds = wall_seconds();
   log_info("fill: settled after " + fmt(r.time) + " time units (" + std::to_string(r.steps) + " steps, " +
            fmt(r.wall_seconds) + " s), kinetic energy per grain " + fmt(r.ke_per_grain) + "; pile top " +
            fmt(r.pile_top) + ", " + std::to_string(r.trimmed) + " grains above the inlet z = " + fmt(hopper.top()) +

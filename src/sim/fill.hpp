@@ -1,4 +1,5 @@
 #pragma once
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -6,6 +7,7 @@
 
 #include "core/config.hpp"
 #include "core/particles.hpp"
+#include "sim/run_checkpoint.hpp"
 #include "sim/simulation.hpp"
 #include "walls/hopper_walls.hpp"
 
@@ -31,7 +33,19 @@ struct FillSettings {
   std::uint64_t check_every = 200;  // steps between kinetic-energy checks
 };
 
+// Checkpoints of the fill (stage "fill", see sim/run_checkpoint.hpp): every `interval` of fill
+// time, and at the current step when `stop` is set (run_fill then returns interrupted). A fill
+// resumed from one ends, bit for bit, where the uninterrupted fill would.
+struct FillCheckpoints {
+  std::string path;                          // empty: no checkpoints, `stop` ignored
+  double interval = 1;                       // fill time between checkpoints (output.checkpoint_interval)
+  std::string config_key;                    // stored in them, for the caller to check on resume
+  const std::atomic<bool>* stop = nullptr;
+  const RunCheckpoint* resume_from = nullptr;  // a stage "fill" checkpoint of this fill to continue
+};
+
 struct FillResult {
+  bool interrupted = false;    // stopped at a checkpoint: nothing below is final
   Particles grains;            // settled and trimmed, ids 0..N'-1, velocities as settled
   double time = 0;             // simulated filling time
   std::uint64_t steps = 0;
@@ -39,7 +53,7 @@ struct FillResult {
   double ke_per_grain = 0;     // at the end
   std::size_t trimmed = 0;     // grains removed above the inlet
   double pile_top = 0;         // highest grain top before trimming
-  double wall_seconds = 0;
+  double wall_seconds = 0;      // with the invocations before a resume
 };
 
 // Lattice placement of the sample (diameter index = id) inside the hopper, lowest
@@ -51,7 +65,8 @@ Particles place_in_hopper(const std::vector<double>& diameter, const Hopper& hop
 using FillProgress = std::function<void(double time, double ke_per_grain, std::size_t grains, std::uint64_t steps)>;
 
 FillResult run_fill(const std::vector<double>& diameter, const Hopper& hopper, double density,
-                    SimulationSettings settings, const FillSettings& fill, const FillProgress& progress = {});
+                    SimulationSettings settings, const FillSettings& fill, const FillProgress& progress = {},
+                    const FillCheckpoints& checkpoints = {});
 
 FillSettings fill_settings_from_config(const Config& config);
 

@@ -180,18 +180,36 @@ RunSummary run_simulation(const RunRequest& req) {
   const std::string key = run_key(c);
   log_info(std::string("hopperflow ") + version() + ": run " + out + (req.resume ? " (resume)" : ""));
 
-  std::optional<RunCheckpoint> ckpt;
+  // The discharge's checkpoint, or the fill's when the run stopped during its fill.
+  std::optional<RunCheckpoint> ckpt, fill_ckpt;
   if (req.resume && fs::exists(ckpt_path)) {
-    ckpt = read_run_checkpoint(ckpt_path);
-    if (ckpt->config_key != key)
+    RunCheckpoint read = read_run_checkpoint(ckpt_path);
+    if (read.config_key != key)
       throw ConfigError("config: --resume: the config differs from the one of the checkpoint '" + ckpt_path +
                         "' (every key but run.threads must match); accepted: the run's own config and --set values");
-    if (!fs::exists(out)) throw ConfigError("config: output.file = '" + out + "': --resume needs the run file");
+    if (read.stage == "fill") {
+      if (fs::exists(out))
+        throw ConfigError("config: output.file = '" + out + "': --resume found a checkpoint of the fill '" +
+                          ckpt_path + "' beside a run file that the fill did not write; remove one of them");
+      fill_ckpt = std::move(read);
+    } else {
+      if (!fs::exists(out)) throw ConfigError("config: output.file = '" + out + "': --resume needs the run file");
+      ckpt = std::move(read);
+    }
   } else if (req.resume && fs::exists(out)) {
     // Killed before its first checkpoint: starting over would delete the partial output, which
     // is the user's to delete (earlier results are never overwritten).
     throw ConfigError("config: output.file = '" + out + "': --resume found no checkpoint '" + ckpt_path +
                       "' to continue from; remove the run file (and run.xdmf) to start over, or choose another --out");
+  } else if (!req.resume && fs::exists(ckpt_path)) {
+    // A fill stopped under this very config continues even without --resume (a sweep restarts
+    // points that have no run file that way): it ends in the same packing, bit for bit, sooner.
+    try {
+      RunCheckpoint read = read_run_checkpoint(ckpt_path);
+      if (read.stage == "fill" && read.config_key == key) fill_ckpt = std::move(read);
+    } catch (const IoError&) {
+      // Not one to continue: the fill starts over and replaces it.
+    }
   }
 
   std::map<std::string, std::string> provenance;
@@ -236,7 +254,23 @@ RunSummary run_simulation(const RunRequest& req) {
           };
         set_world_bounds(fset, Particles{}, hopper, depth);
         fset.broadphase.world_max.z() = std::max(fset.broadphase.world_max.z(), 20 * hopper->top());
-        FillResult fr = run_fill(sample.diameter, *hopper, density, fset, fs_, fp);
+        FillCheckpoints fck;
+        fck.path = ckpt_path;
+        fck.interval = c.real("output.checkpoint_interval");
+        fck.config_key = key;
+        fck.stop = req.stop;
+        fck.resume_from = fill_ckpt ? &*fill_ckpt : nullptr;
+        fs::create_directories(fs::absolute(ckpt_path).parent_path());
+        FillResult fr = run_fill(sample.diameter, *hopper, density, fset, fs_, fp, fck);
+        if (fr.interrupted) {
+          sum.interrupted = true;
+          sum.fill_steps = fr.steps;
+          sum.fill_time = fr.time;
+          sum.fill_wall_seconds = fr.wall_seconds;
+          log_warning("interrupted during the fill at fill time " + fmt(fr.time) + ": checkpoint written to " +
+                      ckpt_path + "; continue with --resume");
+          return sum;
+        }
         std::map<std::string, std::string> info = {
             {"fill.dt_used", fmt(fr.dt)},
             {"fill.time", fmt(fr.time)},
@@ -303,6 +337,9 @@ RunSummary run_simulation(const RunRequest& req) {
     initial_mass = start.total_mass();
     initial_grains = start.size();
     fs::create_directories(fs::absolute(out).parent_path());
+    // A checkpoint here is the fill's (fill.h5 supersedes it) or one of an earlier run whose
+    // run file is gone: a --resume must not take it for this run's.
+    fs::remove(ckpt_path);
     provenance["run.initial_grains"] = std::to_string(initial_grains);
     provenance["run.initial_mass"] = fmt(initial_mass);
     writer.emplace(out, c, start, provenance);
