@@ -45,7 +45,10 @@ add_custom_target(hopperflow_version ALL
   VERBATIM)
 
 add_library(hopperflow_warnings INTERFACE)
-target_compile_options(hopperflow_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
+# -Wno-psabi: the law's four-lane template passes 32-byte vectors by value; it is
+# always inlined into the AVX2 pair loop, so the ABI note GCC gives for it does not apply.
+target_compile_options(hopperflow_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter
+  -Wno-psabi)
 if(HOPPERFLOW_NATIVE)
   target_compile_options(hopperflow_warnings INTERFACE -march=native)
 endif()
@@ -63,6 +66,8 @@ add_dependencies(hopperflow_lib hopperflow_version)
 target_include_directories(hopperflow_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hopperflow_lib PUBLIC PkgConfig::BULLET Eigen3::Eigen OpenMP::OpenMP_CXX
   ${HDF5_C_LIBRARIES} Boost::program_options hopperflow_warnings)
+# sqrt without errno: a pure instruction, which the four-lane law needs to stay in one register.
+target_compile_options(hopperflow_lib PRIVATE -fno-math-errno)
 target_compile_definitions(hopperflow_lib PUBLIC ${HDF5_DEFINITIONS}
   HOPPERFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

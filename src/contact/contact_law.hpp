@@ -1,6 +1,9 @@
 #pragma once
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "contact/lanes.hpp"
 #include "core/vec3.hpp"
 
 namespace hf {
@@ -31,26 +34,34 @@ struct ContactKinematics {
 struct ContactForce {
   Vec3 force;        // on i (the partner gets -force)
   Vec3 tangential;   // its tangential part (what exerts torque)
-  double normal;     // |F_n| >= 0, after the no-attraction clamp
-  bool sliding;      // the Coulomb cap was active
 };
+
+template <class T>
+struct ContactForceLanes {
+  lanes::V3<T> force, tangential;
+};
+
+template <class T>
+[[gnu::always_inline]] inline T splat(double v) {
+  return T{} + v;
+}
 
 // Projects the spring onto the plane normal to n, keeping its length.
 // With e = (s.n)^2 / |s|^2 the length factor is 1 / sqrt(1 - e); a contact
 // frame turns by ~|v| dt / d per step (1e-5 rad in the reference), so e is ~1e-10 and the series
 // 1 + e/2 + 3e^2/8 (error 5e^3/16 < 4e-17 below e = 5e-6) saves a square root,
 // a division and a second norm on the hot path without changing the result beyond round-off.
-inline void rotate_into_tangent_plane(Vec3& shear, const Vec3& n) {
-  const double s2 = shear.squaredNorm();
-  if (s2 == 0.0) return;
-  const double sn = shear.dot(n);
-  shear -= sn * n;
-  const double e = sn * sn / s2;
-  if (e < 5e-6) {
-    shear *= 1.0 + e * (0.5 + 0.375 * e);
-  } else if (e < 1.0) {
-    shear *= 1.0 / std::sqrt(1.0 - e);
-  }
+// A zero spring (a new contact) gives e = 0 through the floor on |s|^2.
+template <class T>
+[[gnu::always_inline]] inline void rotate_into_tangent_plane(lanes::V3<T>& shear, const lanes::V3<T>& n) {
+  const T s2 = dot(shear, shear);
+  const T sn = dot(shear, n);
+  shear = shear - sn * n;
+  const T e = sn * sn / lanes::max(s2, splat<T>(std::numeric_limits<double>::min()));
+  T factor = 1.0 + e * (0.5 + 0.375 * e);
+  if (lanes::any(e >= 5e-6)) [[unlikely]]
+    factor = lanes::select(e < 5e-6, factor, lanes::select(e < 1.0, 1.0 / lanes::sqrt(1.0 - e), splat<T>(1.0)));
+  shear = factor * shear;
 }
 
 // One evaluation of the law; `shear` is the contact's tangential spring
@@ -61,31 +72,38 @@ inline void rotate_into_tangent_plane(Vec3& shear, const Vec3& n) {
 // without rescaling would leak stored energy), then advanced by the tangential
 // slip of this step. When kt|shear| exceeds mu F_n the spring is cut back to
 // the Coulomb cap, so that sliding stores no more than the cap and a reversal
-// of slip un-sticks at once.
+// of slip un-sticks at once. The cap scale is exactly 1 for a sticking contact.
 // `dashpot` is law.dashpot(m_eff), which the pair loop precomputes per pair at rebuilds.
+//
+// One template for a double and for Lanes4 (see lanes.hpp), without
+// data-dependent branches: the clamp and the cap are max and min.
+template <class T>
+[[gnu::always_inline]] inline ContactForceLanes<T> contact_law(const ContactLaw& law, const lanes::V3<T>& n,
+                                                               T overlap, const lanes::V3<T>& v_rel, T dashpot,
+                                                               double dt, lanes::V3<T>& shear) {
+  const T vn = dot(v_rel, n);  // > 0: separating
+  const T fn = lanes::max(splat<T>(0.0), law.kn * overlap - dashpot * vn);
+
+  rotate_into_tangent_plane(shear, n);
+  shear = shear + splat<T>(dt) * (v_rel - vn * n);
+
+  const T ft2 = (law.kt * law.kt) * dot(shear, shear);
+  const T cap_scale = lanes::min(
+      splat<T>(1.0), law.friction * fn / lanes::sqrt(lanes::max(ft2, splat<T>(std::numeric_limits<double>::min()))));
+  shear = cap_scale * shear;
+  const lanes::V3<T> ft = splat<T>(-law.kt) * shear;
+  return {fn * n + ft, ft};
+}
+
+[[gnu::always_inline]] inline lanes::V3<double> to_lanes(const Vec3& a) { return {a.x(), a.y(), a.z()}; }
+[[gnu::always_inline]] inline Vec3 from_lanes(const lanes::V3<double>& a) { return {a.x, a.y, a.z}; }
+
 inline ContactForce evaluate_contact(const ContactLaw& law, const Vec3& n, double overlap, const Vec3& v_rel,
                                      double dashpot, double dt, Vec3& shear) {
-  const ContactKinematics c{n, overlap, v_rel, 0.0};
-  const double vn = c.v_rel.dot(c.n);  // > 0: separating
-  double fn = law.kn * c.overlap - dashpot * vn;
-  if (fn < 0.0) fn = 0.0;
-
-  rotate_into_tangent_plane(shear, c.n);
-  const Vec3 vt = c.v_rel - vn * c.n;
-  shear += vt * dt;
-
-  Vec3 ft = -law.kt * shear;
-  const double ft_cap = law.friction * fn;
-  const double ft2 = ft.squaredNorm();
-  bool sliding = false;
-  if (ft2 > ft_cap * ft_cap) {
-    sliding = true;
-    if (ft2 > 0.0) {
-      ft *= ft_cap / std::sqrt(ft2);
-      shear = -ft / law.kt;
-    }
-  }
-  return {fn * c.n + ft, ft, fn, sliding};
+  lanes::V3<double> s = to_lanes(shear);
+  const auto f = contact_law<double>(law, to_lanes(n), overlap, to_lanes(v_rel), dashpot, dt, s);
+  shear = from_lanes(s);
+  return {from_lanes(f.force), from_lanes(f.tangential)};
 }
 
 inline ContactForce evaluate_contact(const ContactLaw& law, const ContactKinematics& c, double dt,

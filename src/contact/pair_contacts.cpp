@@ -36,9 +36,14 @@ void PairContacts::reset(std::vector<CandidatePair> sorted_pairs, std::size_t n_
   for (std::size_t g = 0; g < n_grains; ++g) crossing_j_offset[g + 1] = crossing_j_offset[g] + crossing_per_j[g];
   crossing_entry.resize(nc);
   std::vector<std::uint32_t> fill(crossing_j_offset.begin(), crossing_j_offset.end() - 1);
+  crossing_slot.assign(p, kNotCrossing);
+  touching_list.resize(p);
   std::uint32_t e = 0;
-  for (const auto& c : pair)
-    if (c.j / kBlockGrains != c.i / kBlockGrains) crossing_entry[fill[c.j]++] = e++;
+  for (std::size_t q = 0; q < p; ++q)
+    if (pair[q].j / kBlockGrains != pair[q].i / kBlockGrains) {
+      crossing_slot[q] = e;
+      crossing_entry[fill[pair[q].j]++] = e++;
+    }
 }
 
 void WallContacts::reset_sizes(std::size_t blocks) {

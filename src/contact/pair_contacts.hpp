@@ -29,6 +29,11 @@ struct PairContacts {
   // its crossing pairs are numbered from block_first_crossing[b], in pair order.
   std::vector<std::uint32_t> block_first_pair;
   std::vector<std::uint32_t> block_first_crossing;
+  // Per pair: its crossing number, or kNotCrossing when j is in i's block.
+  static constexpr std::uint32_t kNotCrossing = 0xffffffffu;
+  std::vector<std::uint32_t> crossing_slot;
+  // Scratch of the pair loop: block b lists its touching pairs in [block_first_pair[b], ...).
+  std::vector<std::uint32_t> touching_list;
 
   // This step's force of each crossing pair, for its j; valid only where
   // crossing_touching is 1 (pairs apart leave their slots as they were).

@@ -13,8 +13,6 @@ namespace hf {
 
 namespace {
 
-constexpr std::uint32_t kPrefetchPairs = 16;
-
 // Sorted (key, shear) lookup used to hand springs from one pair list to the next.
 Vec3 find_shear(const std::vector<std::uint64_t>& keys, const std::vector<Vec3>& shear, std::uint64_t key) {
   const auto it = std::lower_bound(keys.begin(), keys.end(), key);
@@ -222,13 +220,23 @@ void Simulation::compute_forces(double half_kick) {
   Vec3* force = grains_.force.data();
   Vec3* torque = grains_.torque.data();
   std::uint16_t* coordination = coordination_.data();
-  const CandidatePair* pair = pairs_.pair.data();
-  const PositionRadius* xr = position_radius_.data();
-  Vec3* shear = pairs_.shear.data();
-  const double* dashpot = pairs_.dashpot.data();
-  Vec3* crossing_force = pairs_.crossing_force.data();
-  Vec3* crossing_torque = pairs_.crossing_torque_per_arm.data();
-  std::uint8_t* crossing_touching = pairs_.crossing_touching.data();
+  const PairForceArrays pair_arrays{pairs_.pair.data(),
+                                    position_radius_.data(),
+                                    v,
+                                    w,
+                                    pairs_.dashpot.data(),
+                                    pairs_.shear.data(),
+                                    force,
+                                    torque,
+                                    coordination,
+                                    pairs_.crossing_slot.data(),
+                                    pairs_.crossing_force.data(),
+                                    pairs_.crossing_torque_per_arm.data(),
+                                    pairs_.crossing_touching.data(),
+                                    pairs_.touching_list.data()};
+  const Vec3* crossing_force = pairs_.crossing_force.data();
+  const Vec3* crossing_torque = pairs_.crossing_torque_per_arm.data();
+  const std::uint8_t* crossing_touching = pairs_.crossing_touching.data();
 
   // Each block, on one thread: body forces, its pairs in pair order, then its
   // grains' wall contacts (see PairContacts).
@@ -243,48 +251,8 @@ void Simulation::compute_forces(double half_kick) {
       torque[g].setZero();
       coordination[g] = 0;
     }
-    std::uint32_t e = pairs_.block_first_crossing[b];
-    const std::uint32_t p_end = pairs_.block_first_pair[b + 1];
-    for (std::uint32_t p = pairs_.block_first_pair[b]; p < p_end; ++p) {
-      // The partner's state is the one scattered load of the loop: ask for it early.
-      if (p + kPrefetchPairs < p_end) {
-        const std::uint32_t ahead = pair[p + kPrefetchPairs].j;
-        __builtin_prefetch(&xr[ahead]);
-        __builtin_prefetch(&v[ahead]);
-        __builtin_prefetch(&w[ahead]);
-      }
-      const auto [i, j] = pair[p];
-      const bool crossing = j >= g_end;
-      const Vec3 d = xr[i].x - xr[j].x;
-      const double rsum = xr[i].r + xr[j].r;
-      const double dist2 = d.squaredNorm();
-      if (dist2 >= rsum * rsum || dist2 == 0.0) {
-        // Most pairs apart have no spring: skip the store that would dirty its line.
-        if (shear[p].x() != 0.0 || shear[p].y() != 0.0 || shear[p].z() != 0.0) shear[p].setZero();
-        if (crossing) crossing_touching[e++] = 0;
-        continue;
-      }
-      const double dist = std::sqrt(dist2);
-      const Vec3 nrm = d * (1.0 / dist);
-      const ContactForce f =
-          evaluate_contact(law, nrm, rsum - dist,
-                           contact_relative_velocity(v[i], w[i], xr[i].r, v[j], w[j], xr[j].r, nrm), dashpot[p], dt,
-                           shear[p]);
-      const Vec3 torque_per_arm = -nrm.cross(f.tangential);
-      force[i] += f.force;
-      torque[i] += xr[i].r * torque_per_arm;
-      ++coordination[i];
-      if (crossing) {
-        crossing_force[e] = f.force;
-        crossing_torque[e] = torque_per_arm;
-        crossing_touching[e++] = 1;
-      } else {
-        force[j] -= f.force;
-        torque[j] += xr[j].r * torque_per_arm;
-        ++coordination[j];
-      }
-      ++touching;
-    }
+    touching += add_block_pair_forces(law, dt, pair_arrays, pairs_.block_first_pair[b], pairs_.block_first_pair[b + 1],
+                                      pairs_.block_first_crossing[b], pairs_.block_first_crossing[b + 1]);
 
     for (std::size_t wi = 0; wi < walls_.size(); ++wi) {
       auto& wc = wall_contacts_[wi];

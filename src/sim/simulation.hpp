@@ -9,6 +9,7 @@
 #include "broadphase/neighbor_list.hpp"
 #include "contact/contact_law.hpp"
 #include "contact/pair_contacts.hpp"
+#include "contact/pair_forces.hpp"
 #include "contact/tangential_history.hpp"
 #include "core/particles.hpp"
 #include "walls/wall.hpp"
@@ -129,12 +130,6 @@ class Simulation {
   std::vector<std::unique_ptr<Wall>> walls_;
   NeighborList neighbors_;
   PairContacts pairs_;
-  // Position and radius of each slot in one aligned 32-byte record: the pair
-  // loop's scattered reads of a partner then touch one cache line, not two.
-  struct alignas(32) PositionRadius {
-    Vec3 x;
-    double r;
-  };
   std::vector<PositionRadius> position_radius_;
   std::vector<WallContacts> wall_contacts_;  // one per wall
   std::vector<std::uint16_t> coordination_;

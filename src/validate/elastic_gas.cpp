@@ -120,9 +120,10 @@ std::size_t count_differences(const std::vector<T>& a, const std::vector<T>& b) 
   return n;
 }
 
-Particles run_packing(int threads) {
+Particles run_packing(int threads, bool scalar_law = false) {
   const int previous = omp_get_max_threads();
   omp_set_num_threads(threads);
+  set_pair_forces_scalar(scalar_law);
   // 24 x 24 x 8 = 4608 grains of two sizes on a lattice of spacing 1.02, flung at up to 5 per
   // axis in a frictional box under gravity: a dense hot gas with 200-300
   // contacts at any time (springs, sliding, walls), 12 rebuilds with two
@@ -149,17 +150,27 @@ Particles run_packing(int threads) {
   }
   sim.advance(3000);
   omp_set_num_threads(previous);
+  set_pair_forces_scalar(false);
   if (sim.rebuild_count() < 9 || sim.grains().size() <= 2 * PairContacts::kBlockGrains)
     throw std::logic_error("determinism case: too few rebuilds or blocks to compare");
   return sim.grains();
 }
 
+double count_state_differences(const Particles& a, const Particles& b) {
+  return static_cast<double>(count_differences(a.id, b.id) + count_differences(a.position, b.position) +
+                             count_differences(a.velocity, b.velocity) +
+                             count_differences(a.angular_velocity, b.angular_velocity));
+}
+
 std::vector<ValidationRow> determinism_rows(const std::string& name) {
-  const Particles one = run_packing(1), two = run_packing(2);
-  const double diff = static_cast<double>(
-      count_differences(one.id, two.id) + count_differences(one.position, two.position) +
-      count_differences(one.velocity, two.velocity) + count_differences(one.angular_velocity, two.angular_velocity));
-  return {make_row(name, "values_differing(1 vs 2 threads)", diff, 0.0, 0.0, 1.0)};
+  return {make_row(name, "values_differing(1 vs 2 threads)", count_state_differences(run_packing(1), run_packing(2)),
+                   0.0, 0.0, 1.0)};
+}
+
+// The four-lane law against the one-lane law on the same run (pair_forces.hpp).
+std::vector<ValidationRow> lanes_rows(const std::string& name) {
+  return {make_row(name, "values_differing(4 lanes vs 1)",
+                   count_state_differences(run_packing(1, false), run_packing(1, true)), 0.0, 0.0, 1.0)};
 }
 
 }  // namespace
@@ -170,8 +181,13 @@ std::vector<ValidationCase> elastic_gas_cases() {
 }
 
 std::vector<ValidationCase> determinism_cases() {
-  return {{"determinism_threads_1_vs_2", "determinism",
-           [](Effort) { return determinism_rows("determinism_threads_1_vs_2"); }}};
+  std::vector<ValidationCase> cases{{"determinism_threads_1_vs_2", "determinism",
+                                     [](Effort) { return determinism_rows("determinism_threads_1_vs_2"); }}};
+  // Without AVX2 both runs would take the one-lane law: a comparison that could not fail.
+  if (pair_forces_lanes4_available())
+    cases.push_back({"determinism_law_lanes4_vs_1", "determinism",
+                     [](Effort) { return lanes_rows("determinism_law_lanes4_vs_1"); }});
+  return cases;
 }
 
 }  // namespace hf::validate

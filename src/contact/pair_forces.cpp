@@ -1,0 +1,173 @@
+#include "contact/pair_forces.hpp"
+
+#include <immintrin.h>
+
+#include <algorithm>
+#include <atomic>
+
+namespace hf {
+
+namespace {
+
+using lanes::Lanes4;
+using lanes::V3;
+
+constexpr std::uint32_t kPrefetchPairs = 16;
+
+std::atomic<bool> g_force_scalar{false};
+
+template <class T>
+struct PairInputs {
+  V3<T> xi, xj, vi, vj, wi, wj;
+  T ri, rj, dashpot;
+};
+
+// The contact of one pair (or of four, lane by lane) from the two grains' state:
+// its force on i and the torque per unit lever arm, -(n x F_t), on each grain.
+template <class T>
+[[gnu::always_inline]] inline void pair_contact(const ContactLaw& law, double dt, const PairInputs<T>& in,
+                                                V3<T>& shear, V3<T>& force, V3<T>& torque_per_arm) {
+  const V3<T> d = in.xi - in.xj;
+  const T dist = lanes::sqrt(dot(d, d));
+  const V3<T> n = (1.0 / dist) * d;
+  // Surface velocity of i relative to j at the contact point, -r_i n from i and +r_j n from j.
+  const V3<T> v_rel = (in.vi - in.vj) - cross(in.ri * in.wi + in.rj * in.wj, n);
+  const ContactForceLanes<T> f = contact_law<T>(law, n, (in.ri + in.rj) - dist, v_rel, in.dashpot, dt, shear);
+  force = f.force;
+  torque_per_arm = cross(f.tangential, n);
+}
+
+// One contact's result into the grains, in pair order whichever way it was computed.
+[[gnu::always_inline]] inline void add_contact(const PairForceArrays& a, std::uint32_t p, const Vec3& f,
+                                               const Vec3& torque_per_arm) {
+  const auto [i, j] = a.pair[p];
+  a.force[i] += f;
+  a.torque[i] += a.xr[i].r * torque_per_arm;
+  ++a.coordination[i];
+  const std::uint32_t e = a.crossing_slot[p];
+  if (e != PairContacts::kNotCrossing) {
+    a.crossing_force[e] = f;
+    a.crossing_torque_per_arm[e] = torque_per_arm;
+    a.crossing_touching[e] = 1;
+  } else {
+    a.force[j] -= f;
+    a.torque[j] += a.xr[j].r * torque_per_arm;
+    ++a.coordination[j];
+  }
+}
+
+void law_one_at_a_time(const ContactLaw& law, double dt, const PairForceArrays& a, const std::uint32_t* list,
+                       std::uint32_t m) {
+  for (std::uint32_t k = 0; k < m; ++k) {
+    const std::uint32_t p = list[k];
+    const auto [i, j] = a.pair[p];
+    const PairInputs<double> in{to_lanes(a.xr[i].x), to_lanes(a.xr[j].x), to_lanes(a.v[i]), to_lanes(a.v[j]),
+                                to_lanes(a.w[i]),    to_lanes(a.w[j]),    a.xr[i].r,         a.xr[j].r,
+                                a.dashpot[p]};
+    V3<double> shear = to_lanes(a.shear[p]), force, torque_per_arm;
+    pair_contact(law, dt, in, shear, force, torque_per_arm);
+    a.shear[p] = from_lanes(shear);
+    add_contact(a, p, from_lanes(force), from_lanes(torque_per_arm));
+  }
+}
+
+// Four (x, y, z, r) records into lanes x, y, z and r.
+[[gnu::always_inline, gnu::target("avx2")]] inline void transpose_records(const PositionRadius* const rec[4],
+                                                                          V3<Lanes4>& x, Lanes4& r) {
+  const __m256d r0 = _mm256_load_pd(rec[0]->x.data()), r1 = _mm256_load_pd(rec[1]->x.data());
+  const __m256d r2 = _mm256_load_pd(rec[2]->x.data()), r3 = _mm256_load_pd(rec[3]->x.data());
+  const __m256d xz01 = _mm256_unpacklo_pd(r0, r1), yr01 = _mm256_unpackhi_pd(r0, r1);
+  const __m256d xz23 = _mm256_unpacklo_pd(r2, r3), yr23 = _mm256_unpackhi_pd(r2, r3);
+  x.x = _mm256_permute2f128_pd(xz01, xz23, 0x20);
+  x.z = _mm256_permute2f128_pd(xz01, xz23, 0x31);
+  x.y = _mm256_permute2f128_pd(yr01, yr23, 0x20);
+  r = _mm256_permute2f128_pd(yr01, yr23, 0x31);
+}
+
+[[gnu::always_inline, gnu::target("avx2")]] inline V3<Lanes4> gather(const Vec3* a, const std::uint32_t g[4]) {
+  return {Lanes4{a[g[0]].x(), a[g[1]].x(), a[g[2]].x(), a[g[3]].x()},
+          Lanes4{a[g[0]].y(), a[g[1]].y(), a[g[2]].y(), a[g[3]].y()},
+          Lanes4{a[g[0]].z(), a[g[1]].z(), a[g[2]].z(), a[g[3]].z()}};
+}
+
+// The law on four contacts at once: one contact's chain of dependent square
+// roots and divisions is long, and four independent ones in one register keep
+// the units busy. The last group repeats its last contact in the unused lanes
+// and keeps only the used ones.
+[[gnu::target("avx2")]] void law_four_at_a_time(const ContactLaw& law, double dt, const PairForceArrays& a,
+                                                const std::uint32_t* list, std::uint32_t m) {
+  for (std::uint32_t k = 0; k < m; k += 4) {
+    if (k + kPrefetchPairs < m)
+      for (std::uint32_t l = 0; l < 4 && k + kPrefetchPairs + l < m; ++l) {
+        const std::uint32_t ahead = a.pair[list[k + kPrefetchPairs + l]].j;
+        __builtin_prefetch(&a.v[ahead]);
+        __builtin_prefetch(&a.w[ahead]);
+      }
+    const std::uint32_t used = std::min<std::uint32_t>(4, m - k);
+    std::uint32_t p[4], i[4], j[4];
+    for (std::uint32_t l = 0; l < 4; ++l) {
+      p[l] = list[k + std::min(l, used - 1)];
+      i[l] = a.pair[p[l]].i;
+      j[l] = a.pair[p[l]].j;
+    }
+    const PositionRadius* const rec_i[4] = {&a.xr[i[0]], &a.xr[i[1]], &a.xr[i[2]], &a.xr[i[3]]};
+    const PositionRadius* const rec_j[4] = {&a.xr[j[0]], &a.xr[j[1]], &a.xr[j[2]], &a.xr[j[3]]};
+    PairInputs<Lanes4> in;
+    transpose_records(rec_i, in.xi, in.ri);
+    transpose_records(rec_j, in.xj, in.rj);
+    in.vi = gather(a.v, i);
+    in.vj = gather(a.v, j);
+    in.wi = gather(a.w, i);
+    in.wj = gather(a.w, j);
+    in.dashpot = Lanes4{a.dashpot[p[0]], a.dashpot[p[1]], a.dashpot[p[2]], a.dashpot[p[3]]};
+    V3<Lanes4> shear = gather(a.shear, p), force, torque_per_arm;
+    pair_contact(law, dt, in, shear, force, torque_per_arm);
+    for (std::uint32_t l = 0; l < used; ++l) {
+      a.shear[p[l]] = Vec3(shear.x[l], shear.y[l], shear.z[l]);
+      add_contact(a, p[l], Vec3(force.x[l], force.y[l], force.z[l]),
+                  Vec3(torque_per_arm.x[l], torque_per_arm.y[l], torque_per_arm.z[l]));
+    }
+  }
+}
+
+}  // namespace
+
+bool pair_forces_lanes4_available() {
+  static const bool has_avx2 = __builtin_cpu_supports("avx2");
+  return has_avx2;
+}
+
+bool pair_forces_use_lanes4() {
+  return pair_forces_lanes4_available() && !g_force_scalar.load(std::memory_order_relaxed);
+}
+
+void set_pair_forces_scalar(bool force_scalar) { g_force_scalar.store(force_scalar, std::memory_order_relaxed); }
+
+std::size_t add_block_pair_forces(const ContactLaw& law, double dt, const PairForceArrays& a, std::uint32_t p_begin,
+                                  std::uint32_t p_end, std::uint32_t crossing_begin, std::uint32_t crossing_end) {
+  // First the block's touching pairs (whether a pair within the skin touches
+  // is a coin toss, better kept out of the law's loop), then the law on them.
+  std::uint32_t* list = a.touching_list + p_begin;
+  std::uint32_t m = 0;
+  for (std::uint32_t p = p_begin; p < p_end; ++p) {
+    if (p + kPrefetchPairs < p_end) __builtin_prefetch(&a.xr[a.pair[p + kPrefetchPairs].j]);
+    const auto [i, j] = a.pair[p];
+    const double rsum = a.xr[i].r + a.xr[j].r;
+    const V3<double> d = to_lanes(a.xr[i].x) - to_lanes(a.xr[j].x);
+    const double dist2 = dot(d, d);
+    const bool touches = dist2 < rsum * rsum && dist2 != 0.0;
+    list[m] = p;
+    m += touches;
+    // Only a contact that has just ended has a spring to release; `&`, not
+    // `&&`, keeps the coin toss out of this rarely taken branch.
+    if (!touches & (a.shear[p].squaredNorm() != 0.0)) a.shear[p].setZero();
+  }
+  std::fill(a.crossing_touching + crossing_begin, a.crossing_touching + crossing_end, std::uint8_t{0});
+  if (pair_forces_use_lanes4())
+    law_four_at_a_time(law, dt, a, list, m);
+  else
+    law_one_at_a_time(law, dt, a, list, m);
+  return m;
+}
+
+}  // namespace hf
