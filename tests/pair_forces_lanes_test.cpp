@@ -22,11 +22,11 @@ struct BlockState {
   std::vector<double> dashpot;
   std::vector<std::uint16_t> coordination;
   std::vector<std::uint32_t> crossing_slot, touching_list;
-  std::vector<std::uint8_t> crossing_touching;
+  std::vector<std::uint8_t> crossing_touching, spring_live;
 
   PairForceArrays arrays() {
     return {pair.data(),  xr.data(),           v.data(),     w.data(),
-            dashpot.data(), shear.data(),       force.data(), torque.data(),
+            dashpot.data(), shear.data(),       spring_live.data(), force.data(), torque.data(),
             coordination.data(), crossing_slot.data(), crossing_force.data(), crossing_torque.data(),
             crossing_touching.data(), touching_list.data()};
   }
@@ -80,6 +80,7 @@ BlockState make_state(std::size_t clusters, unsigned seed) {
   s.force.assign(n, Vec3(0.25, -0.5, 1.0));
   s.torque.assign(n, Vec3(-1.0, 0.125, 0.0));
   s.coordination.assign(n, 0);
+  for (const Vec3& sp : s.shear) s.spring_live.push_back(sp.squaredNorm() > 0);
   s.touching_list.assign(np, 0);
   const std::size_t nc = (np + 2) / 3;
   s.crossing_force.assign(nc, Vec3::Constant(7.0));

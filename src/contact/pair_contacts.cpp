@@ -8,6 +8,7 @@ void PairContacts::reset(std::vector<CandidatePair> sorted_pairs, std::size_t n_
   pair = std::move(sorted_pairs);
   const std::size_t p = pair.size();
   shear.assign(p, Vec3::Zero());
+  spring_live.assign(p, 0);
   dashpot.assign(p, 0.0);
 
   const std::size_t nb = (n_grains + kBlockGrains - 1) / kBlockGrains;

@@ -23,6 +23,9 @@ struct PairContacts {
 
   std::vector<CandidatePair> pair;
   std::vector<Vec3> shear;          // tangential spring elongation, 0 when apart
+  // 1 where the spring may be nonzero: the pair touched at the last force
+  // evaluation, or a spring was carried over to it. Set with the springs.
+  std::vector<std::uint8_t> spring_live;
   std::vector<double> dashpot;      // c_n = 2 gamma sqrt(m_eff k_n), fixed per pair between rebuilds
 
   // Pairs of block b (its grains as i) are [block_first_pair[b], block_first_pair[b+1]);

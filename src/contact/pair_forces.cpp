@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstring>
 
 namespace hf {
 
@@ -15,6 +16,13 @@ using lanes::V3;
 constexpr std::uint32_t kPrefetchPairs = 16;
 
 std::atomic<bool> g_force_scalar{false};
+
+// For each 4-bit touching mask, the offsets of its set bits, left-packed.
+alignas(16) const __m128i kPackTouching[16] = {
+    _mm_setr_epi32(0, 0, 0, 0), _mm_setr_epi32(0, 0, 0, 0), _mm_setr_epi32(1, 0, 0, 0), _mm_setr_epi32(0, 1, 0, 0),
+    _mm_setr_epi32(2, 0, 0, 0), _mm_setr_epi32(0, 2, 0, 0), _mm_setr_epi32(1, 2, 0, 0), _mm_setr_epi32(0, 1, 2, 0),
+    _mm_setr_epi32(3, 0, 0, 0), _mm_setr_epi32(0, 3, 0, 0), _mm_setr_epi32(1, 3, 0, 0), _mm_setr_epi32(0, 1, 3, 0),
+    _mm_setr_epi32(2, 3, 0, 0), _mm_setr_epi32(0, 2, 3, 0), _mm_setr_epi32(1, 2, 3, 0), _mm_setr_epi32(0, 1, 2, 3)};
 
 template <class T>
 struct PairInputs {
@@ -84,10 +92,15 @@ void law_one_at_a_time(const ContactLaw& law, double dt, const PairForceArrays& 
   r = _mm256_permute2f128_pd(yr01, yr23, 0x31);
 }
 
+// Four 3-vectors into lanes x, y, z; the masked load reads no byte past each vector.
 [[gnu::always_inline, gnu::target("avx2")]] inline V3<Lanes4> gather(const Vec3* a, const std::uint32_t g[4]) {
-  return {Lanes4{a[g[0]].x(), a[g[1]].x(), a[g[2]].x(), a[g[3]].x()},
-          Lanes4{a[g[0]].y(), a[g[1]].y(), a[g[2]].y(), a[g[3]].y()},
-          Lanes4{a[g[0]].z(), a[g[1]].z(), a[g[2]].z(), a[g[3]].z()}};
+  const __m256i xyz = _mm256_setr_epi64x(-1, -1, -1, 0);
+  const __m256d r0 = _mm256_maskload_pd(a[g[0]].data(), xyz), r1 = _mm256_maskload_pd(a[g[1]].data(), xyz);
+  const __m256d r2 = _mm256_maskload_pd(a[g[2]].data(), xyz), r3 = _mm256_maskload_pd(a[g[3]].data(), xyz);
+  const __m256d xz01 = _mm256_unpacklo_pd(r0, r1), y01 = _mm256_unpackhi_pd(r0, r1);
+  const __m256d xz23 = _mm256_unpacklo_pd(r2, r3), y23 = _mm256_unpackhi_pd(r2, r3);
+  return {_mm256_permute2f128_pd(xz01, xz23, 0x20), _mm256_permute2f128_pd(y01, y23, 0x20),
+          _mm256_permute2f128_pd(xz01, xz23, 0x31)};
 }
 
 // The law on four contacts at once: one contact's chain of dependent square
@@ -97,12 +110,6 @@ void law_one_at_a_time(const ContactLaw& law, double dt, const PairForceArrays& 
 [[gnu::target("avx2")]] void law_four_at_a_time(const ContactLaw& law, double dt, const PairForceArrays& a,
                                                 const std::uint32_t* list, std::uint32_t m) {
   for (std::uint32_t k = 0; k < m; k += 4) {
-    if (k + kPrefetchPairs < m)
-      for (std::uint32_t l = 0; l < 4 && k + kPrefetchPairs + l < m; ++l) {
-        const std::uint32_t ahead = a.pair[list[k + kPrefetchPairs + l]].j;
-        __builtin_prefetch(&a.v[ahead]);
-        __builtin_prefetch(&a.w[ahead]);
-      }
     const std::uint32_t used = std::min<std::uint32_t>(4, m - k);
     std::uint32_t p[4], i[4], j[4];
     for (std::uint32_t l = 0; l < 4; ++l) {
@@ -130,6 +137,69 @@ void law_one_at_a_time(const ContactLaw& law, double dt, const PairForceArrays& 
   }
 }
 
+// Whether a pair touches; the four-lane search does the same operations.
+[[gnu::always_inline]] inline bool pair_touches(const PositionRadius& a, const PositionRadius& b) {
+  const double rsum = a.r + b.r;
+  const V3<double> d = to_lanes(a.x) - to_lanes(b.x);
+  const double dist2 = dot(d, d);
+  return dist2 < rsum * rsum && dist2 != 0.0;
+}
+
+// Lists pair p if it touches; a contact that has just ended releases its spring.
+[[gnu::always_inline]] inline void note_pair(const PairForceArrays& a, std::uint32_t p, bool touches,
+                                             std::uint32_t* list, std::uint32_t& m) {
+  list[m] = p;
+  m += touches;
+  // `&`, not `&&`: whether a pair touches is a coin toss, kept out of this rarely taken branch.
+  if (!touches & (a.spring_live[p] != 0)) a.shear[p].setZero();
+  a.spring_live[p] = touches;
+}
+
+std::uint32_t find_touching_one_at_a_time(const PairForceArrays& a, std::uint32_t p_begin, std::uint32_t p_end,
+                                          std::uint32_t* list) {
+  std::uint32_t m = 0;
+  for (std::uint32_t p = p_begin; p < p_end; ++p) {
+    if (p + kPrefetchPairs < p_end) __builtin_prefetch(&a.xr[a.pair[p + kPrefetchPairs].j]);
+    note_pair(a, p, pair_touches(a.xr[a.pair[p].i], a.xr[a.pair[p].j]), list, m);
+  }
+  return m;
+}
+
+[[gnu::target("avx2")]] std::uint32_t find_touching_four_at_a_time(const PairForceArrays& a, std::uint32_t p_begin,
+                                                                  std::uint32_t p_end, std::uint32_t* list) {
+  std::uint32_t m = 0, p = p_begin;
+  for (; p + 4 <= p_end; p += 4) {
+    if (p + kPrefetchPairs + 4 <= p_end)
+      for (std::uint32_t l = 0; l < 4; ++l) __builtin_prefetch(&a.xr[a.pair[p + kPrefetchPairs + l].j]);
+    const PositionRadius* const rec_i[4] = {&a.xr[a.pair[p].i], &a.xr[a.pair[p + 1].i], &a.xr[a.pair[p + 2].i],
+                                            &a.xr[a.pair[p + 3].i]};
+    const PositionRadius* const rec_j[4] = {&a.xr[a.pair[p].j], &a.xr[a.pair[p + 1].j], &a.xr[a.pair[p + 2].j],
+                                            &a.xr[a.pair[p + 3].j]};
+    V3<Lanes4> xi, xj;
+    Lanes4 ri, rj;
+    transpose_records(rec_i, xi, ri);
+    transpose_records(rec_j, xj, rj);
+    const V3<Lanes4> d = xi - xj;
+    const Lanes4 dist2 = dot(d, d), rsum = ri + rj;
+    const int touches = _mm256_movemask_pd(reinterpret_cast<__m256d>((dist2 < rsum * rsum) & (dist2 != 0.0)));
+    // The touching ones of p..p+3 packed to the list's end: m never passes p - p_begin,
+    // so the four-wide store stays within the block's part of the list.
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(list + m),
+                     _mm_add_epi32(_mm_set1_epi32(static_cast<int>(p)), kPackTouching[touches]));
+    m += __builtin_popcount(touches);
+    // Springs are released four pairs at a time: one (rarely taken) branch per four.
+    std::uint32_t live;
+    std::memcpy(&live, a.spring_live + p, 4);
+    const std::uint32_t touching_bytes = (static_cast<std::uint32_t>(touches) * 0x00204081u) & 0x01010101u;
+    if (live & ~touching_bytes) [[unlikely]]
+      for (std::uint32_t l = 0; l < 4; ++l)
+        if (!((touches >> l) & 1) && a.spring_live[p + l]) a.shear[p + l].setZero();
+    std::memcpy(a.spring_live + p, &touching_bytes, 4);
+  }
+  for (; p < p_end; ++p) note_pair(a, p, pair_touches(a.xr[a.pair[p].i], a.xr[a.pair[p].j]), list, m);
+  return m;
+}
+
 }  // namespace
 
 bool pair_forces_lanes4_available() {
@@ -148,22 +218,11 @@ std::size_t add_block_pair_forces(const ContactLaw& law, double dt, const PairFo
   // First the block's touching pairs (whether a pair within the skin touches
   // is a coin toss, better kept out of the law's loop), then the law on them.
   std::uint32_t* list = a.touching_list + p_begin;
-  std::uint32_t m = 0;
-  for (std::uint32_t p = p_begin; p < p_end; ++p) {
-    if (p + kPrefetchPairs < p_end) __builtin_prefetch(&a.xr[a.pair[p + kPrefetchPairs].j]);
-    const auto [i, j] = a.pair[p];
-    const double rsum = a.xr[i].r + a.xr[j].r;
-    const V3<double> d = to_lanes(a.xr[i].x) - to_lanes(a.xr[j].x);
-    const double dist2 = dot(d, d);
-    const bool touches = dist2 < rsum * rsum && dist2 != 0.0;
-    list[m] = p;
-    m += touches;
-    // Only a contact that has just ended has a spring to release; `&`, not
-    // `&&`, keeps the coin toss out of this rarely taken branch.
-    if (!touches & (a.shear[p].squaredNorm() != 0.0)) a.shear[p].setZero();
-  }
+  const bool four = pair_forces_use_lanes4();
+  const std::uint32_t m = four ? find_touching_four_at_a_time(a, p_begin, p_end, list)
+                               : find_touching_one_at_a_time(a, p_begin, p_end, list);
   std::fill(a.crossing_touching + crossing_begin, a.crossing_touching + crossing_end, std::uint8_t{0});
-  if (pair_forces_use_lanes4())
+  if (four)
     law_four_at_a_time(law, dt, a, list, m);
   else
     law_one_at_a_time(law, dt, a, list, m);

@@ -23,6 +23,7 @@ struct PairForceArrays {
   const Vec3* w;
   const double* dashpot;
   Vec3* shear;
+  std::uint8_t* spring_live;
   Vec3* force;
   Vec3* torque;
   std::uint16_t* coordination;

@@ -121,9 +121,11 @@ TangentialHistory Simulation::export_history() const {
 }
 
 void Simulation::set_pair_springs(const TangentialHistory& h) {
-  for (std::size_t p = 0; p < pairs_.size(); ++p)
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
     pairs_.shear[p] = find_shear(h.pair_keys, h.pair_shear,
                                  pair_key(grains_.id[pairs_.pair[p].i], grains_.id[pairs_.pair[p].j]));
+    pairs_.spring_live[p] = pairs_.shear[p].squaredNorm() > 0;
+  }
 }
 
 // Right after build_pairs (every spring zero).
@@ -226,6 +228,7 @@ void Simulation::compute_forces(double half_kick) {
                                     w,
                                     pairs_.dashpot.data(),
                                     pairs_.shear.data(),
+                                    pairs_.spring_live.data(),
                                     force,
                                     torque,
                                     coordination,
