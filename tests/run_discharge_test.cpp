@@ -4,12 +4,8 @@
 // same frames, bit for bit, as an uninterrupted run.
 #include <gtest/gtest.h>
 
+#include "child_run.hpp"
 #include "temp_dir.hpp"
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -21,8 +17,6 @@
 
 #include "io/run_file.hpp"
 #include "sim/run_checkpoint.hpp"
-
-extern char** environ;
 
 namespace hf {
 namespace {
@@ -58,40 +52,6 @@ void write_config(const fs::path& ini, const fs::path& csv, double duration, dou
       << "[output]\ninterval = 0.01\ncoarse_interval = 0.05\nwindow_start = 0.2\nwindow_end = 0.4\n"
       << "discharge_interval = 0.01\ncheckpoint_interval = " << checkpoint_interval << "\nprecision = float64\n"
       << "[run]\nthreads = 1\n";
-}
-
-int run_binary(const std::vector<std::string>& args) {
-  std::string cmd = HOPPERFLOW_BINARY;
-  for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " --quiet > /dev/null 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-// `hopperflow run ARGS --quiet` as a child process, not waited for.
-pid_t spawn_run(std::vector<std::string> args) {
-  args.insert(args.begin(), {HOPPERFLOW_BINARY, "run"});
-  args.push_back("--quiet");
-  std::vector<char*> argv;
-  for (auto& s : args) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  // Its warnings (the interruption's) would interleave with the test's output.
-  posix_spawn_file_actions_t quiet;
-  posix_spawn_file_actions_init(&quiet);
-  posix_spawn_file_actions_addopen(&quiet, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, HOPPERFLOW_BINARY, &quiet, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&quiet);
-  return rc == 0 ? pid : -1;
-}
-
-// Polls until `file` exists (true) or the child has exited (false, its status in `status`).
-bool wait_for_file_while_running(pid_t pid, const fs::path& file, int& status) {
-  for (;;) {
-    if (fs::exists(file)) return true;
-    if (waitpid(pid, &status, WNOHANG) == pid) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
 }
 
 TEST(RunDischarge, MassPassedPlusMassInsideIsTheInitialMassAtEveryRecord) {

@@ -4,13 +4,9 @@
 // (`hopperflow run` stopped by SIGINT and killed -9 during its fill, then --resume).
 #include <gtest/gtest.h>
 
+#include "child_run.hpp"
 #include "temp_dir.hpp"
-#include <fcntl.h>
 #include <omp.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -25,8 +21,6 @@
 #include "sim/fill_state.hpp"
 #include "sim/run_checkpoint.hpp"
 #include "sim/sample.hpp"
-
-extern char** environ;
 
 namespace hf {
 namespace {
@@ -137,39 +131,16 @@ TEST(FillCheckpoint, StoppedOrCrashedFillResumedFromItsCheckpointSettlesBitwiseA
   expect_same_fill(plain, fc.run(ck));
 }
 
-int run_binary(const std::vector<std::string>& args) {
-  std::string cmd = HOPPERFLOW_BINARY;
-  for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " --quiet > /dev/null 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-// `hopperflow run ARGS --quiet` as a child (stderr to /dev/null), stopped by `sig` once its
-// first fill checkpoint exists; returns the child's wait status.
+// `hopperflow run ARGS` as a child, stopped by `sig` once its first fill checkpoint exists;
+// returns the child's wait status.
 int run_until_first_checkpoint_then(int sig, std::vector<std::string> args, const fs::path& checkpoint) {
-  args.insert(args.begin(), {HOPPERFLOW_BINARY, "run"});
-  args.push_back("--quiet");
-  std::vector<char*> argv;
-  for (auto& s : args) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t quiet;
-  posix_spawn_file_actions_init(&quiet);
-  posix_spawn_file_actions_addopen(&quiet, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, HOPPERFLOW_BINARY, &quiet, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&quiet);
-  if (rc != 0) return -1;
+  const pid_t pid = spawn_run(std::move(args));
+  if (pid < 0) return -1;
   int status = 0;
-  for (;;) {
-    if (fs::exists(checkpoint)) {
-      kill(pid, sig);
-      waitpid(pid, &status, 0);
-      return status;
-    }
-    if (waitpid(pid, &status, WNOHANG) == pid) return status;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
+  if (!wait_for_file_while_running(pid, checkpoint, status)) return status;
+  kill(pid, sig);
+  waitpid(pid, &status, 0);
+  return status;
 }
 
 void expect_same_run(const fs::path& a, const fs::path& b, const Config& config) {

@@ -1,0 +1,51 @@
+#pragma once
+// `hopperflow` as a child process, for the tests that stop real runs.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+// `hopperflow ARGS --quiet`, waited for; its exit code, or -1 if it did not exit.
+inline int run_binary(const std::vector<std::string>& args) {
+  std::string cmd = HOPPERFLOW_BINARY;
+  for (const auto& a : args) cmd += " '" + a + "'";
+  cmd += " --quiet > /dev/null 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// `hopperflow run ARGS --quiet` as a child process, not waited for; -1 if it did not start.
+inline pid_t spawn_run(std::vector<std::string> args) {
+  args.insert(args.begin(), {HOPPERFLOW_BINARY, "run"});
+  args.push_back("--quiet");
+  std::vector<char*> argv;
+  for (auto& s : args) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  // Its warnings (the interruption's) would interleave with the test's output.
+  posix_spawn_file_actions_t quiet;
+  posix_spawn_file_actions_init(&quiet);
+  posix_spawn_file_actions_addopen(&quiet, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, HOPPERFLOW_BINARY, &quiet, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&quiet);
+  return rc == 0 ? pid : -1;
+}
+
+// Polls until `file` exists (true) or the child has exited (false, its status in `status`).
+inline bool wait_for_file_while_running(pid_t pid, const std::filesystem::path& file, int& status) {
+  for (;;) {
+    if (std::filesystem::exists(file)) return true;
+    if (waitpid(pid, &status, WNOHANG) == pid) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
