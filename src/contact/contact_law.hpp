@@ -113,9 +113,18 @@ inline ContactForce evaluate_contact(const ContactLaw& law, const ContactKinemat
 
 // Relative surface velocity at the contact of i (radius a_i) and j (radius a_j),
 // n pointing from j to i: the contact point is at -a_i n from i and +a_j n from j.
+template <class T>
+[[gnu::always_inline]] inline lanes::V3<T> contact_relative_velocity(const lanes::V3<T>& vi, const lanes::V3<T>& wi,
+                                                                     T ai, const lanes::V3<T>& vj,
+                                                                     const lanes::V3<T>& wj, T aj,
+                                                                     const lanes::V3<T>& n) {
+  return (vi - vj) - cross(ai * wi + aj * wj, n);
+}
+
 inline Vec3 contact_relative_velocity(const Vec3& vi, const Vec3& wi, double ai, const Vec3& vj,
                                       const Vec3& wj, double aj, const Vec3& n) {
-  return vi - vj - (ai * wi + aj * wj).cross(n);
+  return from_lanes(
+      contact_relative_velocity<double>(to_lanes(vi), to_lanes(wi), ai, to_lanes(vj), to_lanes(wj), aj, to_lanes(n)));
 }
 
 }  // namespace hf

@@ -38,8 +38,7 @@ template <class T>
   const V3<T> d = in.xi - in.xj;
   const T dist = lanes::sqrt(dot(d, d));
   const V3<T> n = (1.0 / dist) * d;
-  // Surface velocity of i relative to j at the contact point, -r_i n from i and +r_j n from j.
-  const V3<T> v_rel = (in.vi - in.vj) - cross(in.ri * in.wi + in.rj * in.wj, n);
+  const V3<T> v_rel = contact_relative_velocity<T>(in.vi, in.wi, in.ri, in.vj, in.wj, in.rj, n);
   const ContactForceLanes<T> f = contact_law<T>(law, n, (in.ri + in.rj) - dist, v_rel, in.dashpot, dt, shear);
   force = f.force;
   torque_per_arm = cross(f.tangential, n);
