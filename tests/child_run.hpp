@@ -49,3 +49,12 @@ inline bool wait_for_file_while_running(pid_t pid, const std::filesystem::path& 
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
 }
+
+// `hopperflow run ARGS` as a child, returned once `file` exists; -1 if it did not start
+// (`status` -1) or ended before that (`status` its wait status).
+inline pid_t spawn_run_until_file(std::vector<std::string> args, const std::filesystem::path& file, int& status) {
+  status = -1;
+  const pid_t pid = spawn_run(std::move(args));
+  if (pid < 0) return -1;
+  return wait_for_file_while_running(pid, file, status) ? pid : -1;
+}

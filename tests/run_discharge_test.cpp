@@ -119,11 +119,9 @@ TEST(RunDischarge, RunKilledBetweenCheckpointsThenResumedGivesTheSameFramesBitwi
   // (1) A real kill -9 a little after the first checkpoint (t = 0.1), before the end.
   const std::string b_out = (dir.path / "b").string();
   const fs::path ckpt = fs::path(b_out) / "run.checkpoint.h5";
-  const pid_t pid = spawn_run({ini, "--out", b_out});
-  ASSERT_GT(pid, 0);
   int status = 0;
-  ASSERT_TRUE(wait_for_file_while_running(pid, ckpt, status))
-      << "the run ended before its first checkpoint (status " << status << ")";
+  const pid_t pid = spawn_run_until_file({ini, "--out", b_out}, ckpt, status);
+  ASSERT_GT(pid, 0) << "the run did not start or ended before its first checkpoint (status " << status << ")";
   std::this_thread::sleep_for(std::chrono::milliseconds(30));
   ASSERT_EQ(kill(pid, SIGKILL), 0);
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
@@ -166,11 +164,9 @@ TEST(RunDischarge, RunStoppedBySigintAtAnUnscheduledStepThenResumedGivesTheSameF
 
   const std::string b_out = (dir.path / "b").string();
   const fs::path ckpt = fs::path(b_out) / "run.checkpoint.h5";
-  const pid_t pid = spawn_run({ini, "--out", b_out});
-  ASSERT_GT(pid, 0);
   int status = 0;
-  ASSERT_TRUE(wait_for_file_while_running(pid, ckpt, status))
-      << "the run ended before its first checkpoint (status " << status << ")";
+  const pid_t pid = spawn_run_until_file({ini, "--out", b_out}, ckpt, status);
+  ASSERT_GT(pid, 0) << "the run did not start or ended before its first checkpoint (status " << status << ")";
   ASSERT_EQ(kill(pid, SIGINT), 0);
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130)

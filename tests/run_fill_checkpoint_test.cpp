@@ -134,10 +134,9 @@ TEST(FillCheckpoint, StoppedOrCrashedFillResumedFromItsCheckpointSettlesBitwiseA
 // `hopperflow run ARGS` as a child, stopped by `sig` once its first fill checkpoint exists;
 // returns the child's wait status.
 int run_until_first_checkpoint_then(int sig, std::vector<std::string> args, const fs::path& checkpoint) {
-  const pid_t pid = spawn_run(std::move(args));
-  if (pid < 0) return -1;
   int status = 0;
-  if (!wait_for_file_while_running(pid, checkpoint, status)) return status;
+  const pid_t pid = spawn_run_until_file(std::move(args), checkpoint, status);
+  if (pid < 0) return status;
   kill(pid, sig);
   waitpid(pid, &status, 0);
   return status;
