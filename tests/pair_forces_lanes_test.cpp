@@ -18,17 +18,17 @@ namespace {
 struct BlockState {
   std::vector<CandidatePair> pair;
   std::vector<PositionRadius> xr;
-  std::vector<Vec3> v, w, shear, force, torque, crossing_force, crossing_torque;
+  std::vector<Vec3> v, w, shear;
+  std::vector<ForceSums> sums, crossing_sums;
   std::vector<double> dashpot;
-  std::vector<std::uint16_t> coordination;
   std::vector<std::uint32_t> crossing_slot, touching_list;
   std::vector<std::uint8_t> crossing_touching, spring_live;
 
   PairForceArrays arrays() {
-    return {pair.data(),  xr.data(),           v.data(),     w.data(),
-            dashpot.data(), shear.data(),       spring_live.data(), force.data(), torque.data(),
-            coordination.data(), crossing_slot.data(), crossing_force.data(), crossing_torque.data(),
-            crossing_touching.data(), touching_list.data()};
+    return {pair.data(),          xr.data(),           v.data(),
+            w.data(),             dashpot.data(),      shear.data(),
+            spring_live.data(),   sums.data(),         crossing_slot.data(),
+            crossing_sums.data(), crossing_touching.data(), touching_list.data()};
   }
 };
 
@@ -77,14 +77,11 @@ BlockState make_state(std::size_t clusters, unsigned seed) {
   // A separating pair whose dashpot outweighs the spring: F_n clamps to zero.
   s.v[s.pair[1].i] = Vec3(0, 0, 0);
   s.v[s.pair[1].j] = -500.0 * (s.xr[s.pair[1].i].x - s.xr[s.pair[1].j].x);
-  s.force.assign(n, Vec3(0.25, -0.5, 1.0));
-  s.torque.assign(n, Vec3(-1.0, 0.125, 0.0));
-  s.coordination.assign(n, 0);
+  s.sums.assign(n, ForceSums{{0.25, -0.5, 1.0, 0.0}, {-1.0, 0.125, 0.0, 0.0}});
   for (const Vec3& sp : s.shear) s.spring_live.push_back(sp.squaredNorm() > 0);
   s.touching_list.assign(np, 0);
   const std::size_t nc = (np + 2) / 3;
-  s.crossing_force.assign(nc, Vec3::Constant(7.0));
-  s.crossing_torque.assign(nc, Vec3::Constant(7.0));
+  s.crossing_sums.assign(nc, ForceSums{{7.0, 7.0, 7.0, 7.0}, {7.0, 7.0, 7.0, 7.0}});
   s.crossing_touching.assign(nc, 9);
   return s;
 }
@@ -101,7 +98,7 @@ TEST(PairForcesLanes, FourLanesGiveTheBitsOfOneLane) {
   for (std::size_t clusters = 1; clusters <= 6; ++clusters) {
     BlockState one = make_state(clusters, 11 + clusters), four = one;
     const auto np = static_cast<std::uint32_t>(one.pair.size());
-    const auto nc = static_cast<std::uint32_t>(one.crossing_force.size());
+    const auto nc = static_cast<std::uint32_t>(one.crossing_sums.size());
     set_pair_forces_scalar(true);
     const std::size_t touching_one = add_block_pair_forces(law, 1e-5, one.arrays(), 0, np, 0, nc);
     set_pair_forces_scalar(false);
@@ -111,14 +108,11 @@ TEST(PairForcesLanes, FourLanesGiveTheBitsOfOneLane) {
     EXPECT_EQ(touching_one, 5 * clusters);
     EXPECT_EQ(touching_four, touching_one);
     EXPECT_TRUE(same_bits(four.shear, one.shear)) << clusters;
-    EXPECT_TRUE(same_bits(four.force, one.force)) << clusters;
-    EXPECT_TRUE(same_bits(four.torque, one.torque)) << clusters;
-    EXPECT_EQ(four.coordination, one.coordination);
+    EXPECT_TRUE(same_bits(four.sums, one.sums)) << clusters;
     EXPECT_EQ(four.crossing_touching, one.crossing_touching);
     for (std::uint32_t e = 0; e < nc; ++e)
       if (one.crossing_touching[e]) {
-        EXPECT_EQ(std::memcmp(&four.crossing_force[e], &one.crossing_force[e], sizeof(Vec3)), 0) << e;
-        EXPECT_EQ(std::memcmp(&four.crossing_torque[e], &one.crossing_torque[e], sizeof(Vec3)), 0) << e;
+        EXPECT_EQ(std::memcmp(&four.crossing_sums[e], &one.crossing_sums[e], sizeof(ForceSums)), 0) << e;
       }
   }
 }
@@ -131,11 +125,11 @@ TEST(PairForcesLanes, CraftedContactsReachTheirPaths) {
   BlockState s = make_state(1, 12);
   const auto np = static_cast<std::uint32_t>(s.pair.size());
   const std::vector<Vec3> before = s.shear;
-  add_block_pair_forces(law, 1e-5, s.arrays(), 0, np, 0, static_cast<std::uint32_t>(s.crossing_force.size()));
+  add_block_pair_forces(law, 1e-5, s.arrays(), 0, np, 0, static_cast<std::uint32_t>(s.crossing_sums.size()));
   EXPECT_EQ(s.shear[5], Vec3::Zero());                // pair 5 is apart
   EXPECT_LT(s.shear[3].norm(), 0.5 * before[3].norm());  // cut back to mu F_n / k_t
   EXPECT_EQ(s.shear[1], Vec3::Zero());                // F_n clamped to 0: cap 0
-  EXPECT_EQ(s.coordination[0], 5);
+  EXPECT_EQ(touching_count(s.sums[0]), 5);
 }
 
 }  // namespace

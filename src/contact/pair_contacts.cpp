@@ -29,8 +29,7 @@ void PairContacts::reset(std::vector<CandidatePair> sorted_pairs, std::size_t n_
     block_first_crossing[b + 1] += block_first_crossing[b];
   }
   const std::uint32_t nc = block_first_crossing[nb];
-  crossing_force.assign(nc, Vec3::Zero());
-  crossing_torque_per_arm.assign(nc, Vec3::Zero());
+  crossing_sums.assign(nc, ForceSums{});
   crossing_touching.assign(nc, 0);
 
   crossing_j_offset.assign(n_grains + 1, 0);

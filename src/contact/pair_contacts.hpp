@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "broadphase/broadphase.hpp"
+#include "contact/force_sums.hpp"
 #include "core/vec3.hpp"
 #include "walls/wall.hpp"
 
@@ -38,10 +39,9 @@ struct PairContacts {
   // Scratch of the pair loop: block b lists its touching pairs in [block_first_pair[b], ...).
   std::vector<std::uint32_t> touching_list;
 
-  // This step's force of each crossing pair, for its j; valid only where
-  // crossing_touching is 1 (pairs apart leave their slots as they were).
-  std::vector<Vec3> crossing_force;           // on i; j gets -force
-  std::vector<Vec3> crossing_torque_per_arm;  // -(n x F_t): torque on j is r_j times it
+  // This step's sums of each crossing pair for its j (see ForceSums); valid only
+  // where crossing_touching is 1 (pairs apart leave their slots as they were).
+  std::vector<ForceSums> crossing_sums;
   std::vector<std::uint8_t> crossing_touching;
 
   // The crossing pairs where grain g is j:

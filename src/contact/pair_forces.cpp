@@ -44,22 +44,30 @@ template <class T>
   torque_per_arm = cross(f.tangential, n);
 }
 
-// One contact's result into the grains, in pair order whichever way it was computed.
-[[gnu::always_inline]] inline void add_contact(const PairForceArrays& a, std::uint32_t p, const Vec3& f,
-                                               const Vec3& torque_per_arm) {
+[[gnu::always_inline]] inline void add_to_sums(ForceSums& s, const V3<double>& f, double r,
+                                               const V3<double>& torque_per_arm) {
+  s.f[0] += f.x;
+  s.f[1] += f.y;
+  s.f[2] += f.z;
+  s.f[3] += 1.0;
+  s.t[0] += r * torque_per_arm.x;
+  s.t[1] += r * torque_per_arm.y;
+  s.t[2] += r * torque_per_arm.z;
+}
+
+// One contact's result into its grains' sums, in pair order whichever way it was
+// computed. j's force is -f: adding it rounds exactly as subtracting f would.
+[[gnu::always_inline]] inline void add_contact(const PairForceArrays& a, std::uint32_t p, const V3<double>& f,
+                                               const V3<double>& torque_per_arm) {
   const auto [i, j] = a.pair[p];
-  a.force[i] += f;
-  a.torque[i] += a.xr[i].r * torque_per_arm;
-  ++a.coordination[i];
+  add_to_sums(a.sums[i], f, a.xr[i].r, torque_per_arm);
+  const V3<double> f_j{-f.x, -f.y, -f.z};
   const std::uint32_t e = a.crossing_slot[p];
   if (e != PairContacts::kNotCrossing) {
-    a.crossing_force[e] = f;
-    a.crossing_torque_per_arm[e] = torque_per_arm;
+    a.crossing_sums[e] = {{f_j.x, f_j.y, f_j.z, 1.0}, {torque_per_arm.x, torque_per_arm.y, torque_per_arm.z, 0.0}};
     a.crossing_touching[e] = 1;
   } else {
-    a.force[j] -= f;
-    a.torque[j] += a.xr[j].r * torque_per_arm;
-    ++a.coordination[j];
+    add_to_sums(a.sums[j], f_j, a.xr[j].r, torque_per_arm);
   }
 }
 
@@ -74,7 +82,7 @@ void law_one_at_a_time(const ContactLaw& law, double dt, const PairForceArrays& 
     V3<double> shear = to_lanes(a.shear[p]), force, torque_per_arm;
     pair_contact(law, dt, in, shear, force, torque_per_arm);
     a.shear[p] = from_lanes(shear);
-    add_contact(a, p, from_lanes(force), from_lanes(torque_per_arm));
+    add_contact(a, p, force, torque_per_arm);
   }
 }
 
@@ -100,6 +108,40 @@ void law_one_at_a_time(const ContactLaw& law, double dt, const PairForceArrays& 
   const __m256d xz23 = _mm256_unpacklo_pd(r2, r3), y23 = _mm256_unpackhi_pd(r2, r3);
   return {_mm256_permute2f128_pd(xz01, xz23, 0x20), _mm256_permute2f128_pd(y01, y23, 0x20),
           _mm256_permute2f128_pd(xz01, xz23, 0x31)};
+}
+
+// Lanes x, y, z and a fourth lane into four rows (x, y, z, w), one per contact.
+[[gnu::always_inline, gnu::target("avx2")]] inline void transpose_to_rows(const V3<Lanes4>& a, __m256d w,
+                                                                          __m256d row[4]) {
+  const __m256d xy02 = _mm256_unpacklo_pd(a.x, a.y), xy13 = _mm256_unpackhi_pd(a.x, a.y);
+  const __m256d zw02 = _mm256_unpacklo_pd(a.z, w), zw13 = _mm256_unpackhi_pd(a.z, w);
+  row[0] = _mm256_permute2f128_pd(xy02, zw02, 0x20);
+  row[1] = _mm256_permute2f128_pd(xy13, zw13, 0x20);
+  row[2] = _mm256_permute2f128_pd(xy02, zw02, 0x31);
+  row[3] = _mm256_permute2f128_pd(xy13, zw13, 0x31);
+}
+
+[[gnu::always_inline, gnu::target("avx2")]] inline void add_row_to(double* sum, __m256d row) {
+  _mm256_store_pd(sum, _mm256_add_pd(_mm256_load_pd(sum), row));
+}
+
+// add_contact for one contact of a four-lane group, from its rows: the force
+// with a count of 1 (f_row) and the torque per unit lever arm (t_row, last lane 0).
+[[gnu::always_inline, gnu::target("avx2")]] inline void add_contact_rows(const PairForceArrays& a, std::uint32_t p,
+                                                                         std::uint32_t i, std::uint32_t j,
+                                                                         __m256d f_row, __m256d t_row) {
+  add_row_to(a.sums[i].f, f_row);
+  add_row_to(a.sums[i].t, _mm256_mul_pd(_mm256_broadcast_sd(&a.xr[i].r), t_row));
+  const __m256d f_j = _mm256_xor_pd(f_row, _mm256_setr_pd(-0.0, -0.0, -0.0, 0.0));  // -f, count 1
+  const std::uint32_t e = a.crossing_slot[p];
+  if (e != PairContacts::kNotCrossing) {
+    _mm256_store_pd(a.crossing_sums[e].f, f_j);
+    _mm256_store_pd(a.crossing_sums[e].t, t_row);
+    a.crossing_touching[e] = 1;
+  } else {
+    add_row_to(a.sums[j].f, f_j);
+    add_row_to(a.sums[j].t, _mm256_mul_pd(_mm256_broadcast_sd(&a.xr[j].r), t_row));
+  }
 }
 
 // The law on four contacts at once: one contact's chain of dependent square
@@ -128,10 +170,16 @@ void law_one_at_a_time(const ContactLaw& law, double dt, const PairForceArrays& 
     in.dashpot = Lanes4{a.dashpot[p[0]], a.dashpot[p[1]], a.dashpot[p[2]], a.dashpot[p[3]]};
     V3<Lanes4> shear = gather(a.shear, p), force, torque_per_arm;
     pair_contact(law, dt, in, shear, force, torque_per_arm);
+    __m256d f_rows[4], t_rows[4], shear_rows[4];
+    transpose_to_rows(force, _mm256_set1_pd(1.0), f_rows);
+    transpose_to_rows(torque_per_arm, _mm256_setzero_pd(), t_rows);
+    transpose_to_rows(shear, _mm256_setzero_pd(), shear_rows);
+#pragma GCC unroll 4
     for (std::uint32_t l = 0; l < used; ++l) {
-      a.shear[p[l]] = Vec3(shear.x[l], shear.y[l], shear.z[l]);
-      add_contact(a, p[l], Vec3(force.x[l], force.y[l], force.z[l]),
-                  Vec3(torque_per_arm.x[l], torque_per_arm.y[l], torque_per_arm.z[l]));
+      double* s = a.shear[p[l]].data();
+      _mm_storeu_pd(s, _mm256_castpd256_pd128(shear_rows[l]));
+      _mm_store_sd(s + 2, _mm256_extractf128_pd(shear_rows[l], 1));
+      add_contact_rows(a, p[l], i[l], j[l], f_rows[l], t_rows[l]);
     }
   }
 }

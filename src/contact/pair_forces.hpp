@@ -24,19 +24,16 @@ struct PairForceArrays {
   const double* dashpot;
   Vec3* shear;
   std::uint8_t* spring_live;
-  Vec3* force;
-  Vec3* torque;
-  std::uint16_t* coordination;
+  ForceSums* sums;           // per grain
   const std::uint32_t* crossing_slot;
-  Vec3* crossing_force;
-  Vec3* crossing_torque_per_arm;
+  ForceSums* crossing_sums;  // per crossing pair, for its j
   std::uint8_t* crossing_touching;
   std::uint32_t* touching_list;  // scratch, one slot per pair
 };
 
-// Adds the contact forces of pairs [p_begin, p_end), one block's, into force,
-// torque and coordination (of j only when j is not crossing; crossing pairs
-// fill their slots instead) and returns how many touch. The law runs four
+// Adds the contacts of pairs [p_begin, p_end), one block's, into the grains'
+// sums (into j's only when j is not crossing; crossing pairs fill their slots
+// instead) and returns how many touch. The law runs four
 // contacts at a time where the CPU has AVX2, one at a time elsewhere; both
 // give the same bits (see lanes.hpp).
 std::size_t add_block_pair_forces(const ContactLaw& law, double dt, const PairForceArrays& a, std::uint32_t p_begin,

@@ -200,6 +200,7 @@ void Simulation::build_pairs(const Particles& at) {
     wc.reset_sizes(pairs_.blocks());
   }
   coordination_.assign(grains_.size(), 0);
+  force_sums_.resize(grains_.size());
   position_radius_.resize(grains_.size());
   for (std::size_t g = 0; g < grains_.size(); ++g) position_radius_[g] = {grains_.position[g], grains_.radius[g]};
   pairs_valid_ = true;
@@ -222,6 +223,7 @@ void Simulation::compute_forces(double half_kick) {
   Vec3* force = grains_.force.data();
   Vec3* torque = grains_.torque.data();
   std::uint16_t* coordination = coordination_.data();
+  ForceSums* sums = force_sums_.data();
   const PairForceArrays pair_arrays{pairs_.pair.data(),
                                     position_radius_.data(),
                                     v,
@@ -229,16 +231,12 @@ void Simulation::compute_forces(double half_kick) {
                                     pairs_.dashpot.data(),
                                     pairs_.shear.data(),
                                     pairs_.spring_live.data(),
-                                    force,
-                                    torque,
-                                    coordination,
+                                    sums,
                                     pairs_.crossing_slot.data(),
-                                    pairs_.crossing_force.data(),
-                                    pairs_.crossing_torque_per_arm.data(),
+                                    pairs_.crossing_sums.data(),
                                     pairs_.crossing_touching.data(),
                                     pairs_.touching_list.data()};
-  const Vec3* crossing_force = pairs_.crossing_force.data();
-  const Vec3* crossing_torque = pairs_.crossing_torque_per_arm.data();
+  const ForceSums* crossing_sums = pairs_.crossing_sums.data();
   const std::uint8_t* crossing_touching = pairs_.crossing_touching.data();
 
   // Each block, on one thread: body forces, its pairs in pair order, then its
@@ -250,9 +248,8 @@ void Simulation::compute_forces(double half_kick) {
     const std::size_t g_begin = static_cast<std::size_t>(b) * PairContacts::kBlockGrains;
     const std::size_t g_end = std::min(n, g_begin + PairContacts::kBlockGrains);
     for (std::size_t g = g_begin; g < g_end; ++g) {
-      force[g] = mass[g] * (gravity - drag * v[g]);
-      torque[g].setZero();
-      coordination[g] = 0;
+      const Vec3 body = mass[g] * (gravity - drag * v[g]);
+      sums[g] = {{body.x(), body.y(), body.z(), 0.0}, {0.0, 0.0, 0.0, 0.0}};
     }
     touching += add_block_pair_forces(law, dt, pair_arrays, pairs_.block_first_pair[b], pairs_.block_first_pair[b + 1],
                                       pairs_.block_first_crossing[b], pairs_.block_first_crossing[b + 1]);
@@ -273,8 +270,11 @@ void Simulation::compute_forces(double half_kick) {
                                                               touch.normal),
                                     mass[g]};
           const ContactForce f = evaluate_contact(wlaw, c, dt, wc.shear[k * kMaxWallTouches + t]);
-          force[g] += f.force;
-          torque[g] -= r[g] * touch.normal.cross(f.tangential);
+          const Vec3 wall_torque = r[g] * touch.normal.cross(f.tangential);
+          for (int axis = 0; axis < 3; ++axis) {
+            sums[g].f[axis] += f.force[axis];
+            sums[g].t[axis] -= wall_torque[axis];
+          }
           ++wall_touching;
         }
       }
@@ -286,14 +286,17 @@ void Simulation::compute_forces(double half_kick) {
   // Crossing pairs reach their j in a fixed order; then the closing half-kick.
 #pragma omp parallel for schedule(static)
   for (std::size_t g = 0; g < n; ++g) {
+    ForceSums s = sums[g];
     const std::uint32_t q_end = pairs_.crossing_j_offset[g + 1];
     for (std::uint32_t q = pairs_.crossing_j_offset[g]; q < q_end; ++q) {
       const std::uint32_t e = pairs_.crossing_entry[q];
-      if (!crossing_touching[e]) continue;  // its force slot holds an old value
-      force[g] -= crossing_force[e];
-      torque[g] += r[g] * crossing_torque[e];
-      ++coordination[g];
+      if (!crossing_touching[e]) continue;  // its slot holds an old value
+      for (int c = 0; c < 4; ++c) s.f[c] += crossing_sums[e].f[c];
+      for (int c = 0; c < 3; ++c) s.t[c] += r[g] * crossing_sums[e].t[c];
     }
+    force[g] = Vec3(s.f[0], s.f[1], s.f[2]);
+    torque[g] = Vec3(s.t[0], s.t[1], s.t[2]);
+    coordination[g] = touching_count(s);
     if (half_kick != 0.0) {
       v[g] += half_kick * inv_m[g] * force[g];
       w[g] += half_kick * inv_i[g] * torque[g];

@@ -131,6 +131,7 @@ class Simulation {
   NeighborList neighbors_;
   PairContacts pairs_;
   std::vector<PositionRadius> position_radius_;
+  std::vector<ForceSums> force_sums_;  // the force pass's per-grain sums, copied out by its gather
   std::vector<WallContacts> wall_contacts_;  // one per wall
   std::vector<std::uint16_t> coordination_;
   std::vector<std::uint32_t> removed_ids_;
