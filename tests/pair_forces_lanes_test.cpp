@@ -22,13 +22,14 @@ struct BlockState {
   std::vector<ForceSums> sums, crossing_sums;
   std::vector<double> dashpot;
   std::vector<std::uint32_t> crossing_slot, touching_list;
-  std::vector<std::uint8_t> crossing_touching, spring_live;
+  std::vector<std::uint8_t> spring_live;
+  double stamp = 3.0;
 
   PairForceArrays arrays() {
     return {pair.data(),          xr.data(),           v.data(),
             w.data(),             dashpot.data(),      shear.data(),
             spring_live.data(),   sums.data(),         crossing_slot.data(),
-            crossing_sums.data(), crossing_touching.data(), touching_list.data()};
+            crossing_sums.data(), stamp,               touching_list.data()};
   }
 };
 
@@ -58,6 +59,7 @@ BlockState make_state(std::size_t clusters, unsigned seed) {
     s.w.push_back(3.0 * Vec3(u(rng), u(rng), u(rng)));
   }
   const std::size_t np = s.pair.size();
+  std::uint32_t nc = 0;
   for (std::size_t p = 0; p < np; ++p) {
     const Vec3 d = s.xr[s.pair[p].i].x - s.xr[s.pair[p].j].x;
     const Vec3 n_hat = d.normalized();
@@ -71,8 +73,9 @@ BlockState make_state(std::size_t clusters, unsigned seed) {
       default: s.shear.push_back(2e-4 * (t + n_hat)); break;                   // e = 1/2
     }
     s.dashpot.push_back(30.0 + p);
-    // Every third pair's partner lies in a later block.
-    s.crossing_slot.push_back(p % 3 == 0 ? static_cast<std::uint32_t>(p / 3) : PairContacts::kNotCrossing);
+    // Every third pair's partner lies in a later block, and so does the apart pair's.
+    const bool crossing = p % 3 == 0 || p % 6 == 5;
+    s.crossing_slot.push_back(crossing ? nc++ : PairContacts::kNotCrossing);
   }
   // A separating pair whose dashpot outweighs the spring: F_n clamps to zero.
   s.v[s.pair[1].i] = Vec3(0, 0, 0);
@@ -80,9 +83,7 @@ BlockState make_state(std::size_t clusters, unsigned seed) {
   s.sums.assign(n, ForceSums{{0.25, -0.5, 1.0, 0.0}, {-1.0, 0.125, 0.0, 0.0}});
   for (const Vec3& sp : s.shear) s.spring_live.push_back(sp.squaredNorm() > 0);
   s.touching_list.assign(np, 0);
-  const std::size_t nc = (np + 2) / 3;
-  s.crossing_sums.assign(nc, ForceSums{{7.0, 7.0, 7.0, 7.0}, {7.0, 7.0, 7.0, 7.0}});
-  s.crossing_touching.assign(nc, 9);
+  s.crossing_sums.assign(nc, ForceSums{{7.0, 7.0, 7.0, 7.0}, {7.0, 7.0, 7.0, 7.0}});  // stale: stamp 7
   return s;
 }
 
@@ -98,38 +99,39 @@ TEST(PairForcesLanes, FourLanesGiveTheBitsOfOneLane) {
   for (std::size_t clusters = 1; clusters <= 6; ++clusters) {
     BlockState one = make_state(clusters, 11 + clusters), four = one;
     const auto np = static_cast<std::uint32_t>(one.pair.size());
-    const auto nc = static_cast<std::uint32_t>(one.crossing_sums.size());
     set_pair_forces_scalar(true);
-    const std::size_t touching_one = add_block_pair_forces(law, 1e-5, one.arrays(), 0, np, 0, nc);
+    const std::size_t touching_one = add_block_pair_forces(law, 1e-5, one.arrays(), 0, np);
     set_pair_forces_scalar(false);
     ASSERT_TRUE(pair_forces_use_lanes4());
-    const std::size_t touching_four = add_block_pair_forces(law, 1e-5, four.arrays(), 0, np, 0, nc);
+    const std::size_t touching_four = add_block_pair_forces(law, 1e-5, four.arrays(), 0, np);
 
     EXPECT_EQ(touching_one, 5 * clusters);
     EXPECT_EQ(touching_four, touching_one);
     EXPECT_TRUE(same_bits(four.shear, one.shear)) << clusters;
     EXPECT_TRUE(same_bits(four.sums, one.sums)) << clusters;
-    EXPECT_EQ(four.crossing_touching, one.crossing_touching);
-    for (std::uint32_t e = 0; e < nc; ++e)
-      if (one.crossing_touching[e]) {
-        EXPECT_EQ(std::memcmp(&four.crossing_sums[e], &one.crossing_sums[e], sizeof(ForceSums)), 0) << e;
-      }
+    EXPECT_TRUE(same_bits(four.crossing_sums, one.crossing_sums)) << clusters;
   }
 }
 
 // The cases above reach the paths they are meant to: the forces are not all
-// alike, a sliding spring is cut back to the Coulomb cap, and the apart pair's
-// spring is released.
+// alike, a sliding spring is cut back to the Coulomb cap, the apart pair's
+// spring is released, and only touching crossing pairs stamp their slots.
 TEST(PairForcesLanes, CraftedContactsReachTheirPaths) {
   const ContactLaw law{1e5, 1e5, 0.2, 0.4};
   BlockState s = make_state(1, 12);
   const auto np = static_cast<std::uint32_t>(s.pair.size());
   const std::vector<Vec3> before = s.shear;
-  add_block_pair_forces(law, 1e-5, s.arrays(), 0, np, 0, static_cast<std::uint32_t>(s.crossing_sums.size()));
+  add_block_pair_forces(law, 1e-5, s.arrays(), 0, np);
   EXPECT_EQ(s.shear[5], Vec3::Zero());                // pair 5 is apart
   EXPECT_LT(s.shear[3].norm(), 0.5 * before[3].norm());  // cut back to mu F_n / k_t
   EXPECT_EQ(s.shear[1], Vec3::Zero());                // F_n clamped to 0: cap 0
   EXPECT_EQ(touching_count(s.sums[0]), 5);
+  // Crossing pairs 0 and 3 touch, pair 5 is apart (slots 0, 1, 2).
+  ASSERT_EQ(s.crossing_sums.size(), 3u);
+  EXPECT_EQ(s.crossing_sums[0].t[3], s.stamp);
+  EXPECT_EQ(s.crossing_sums[1].t[3], s.stamp);
+  EXPECT_EQ(s.crossing_sums[1].f[3], 1.0);
+  EXPECT_EQ(s.crossing_sums[2].t[3], 7.0);
 }
 
 }  // namespace

@@ -13,37 +13,21 @@ void PairContacts::reset(std::vector<CandidatePair> sorted_pairs, std::size_t n_
 
   const std::size_t nb = (n_grains + kBlockGrains - 1) / kBlockGrains;
   block_first_pair.assign(nb + 1, 0);
-  block_first_crossing.assign(nb + 1, 0);
-  std::vector<std::uint32_t> crossing_per_j(n_grains, 0);
+  crossing_j_offset.assign(n_grains + 1, 0);
   for (const auto& c : pair) {
     if (!(c.i < c.j && c.j < n_grains)) throw std::logic_error("pair list: a pair without i < j < n");
-    const std::uint32_t b = c.i / kBlockGrains;
-    ++block_first_pair[b + 1];
-    if (c.j / kBlockGrains != b) {
-      ++block_first_crossing[b + 1];
-      ++crossing_per_j[c.j];
-    }
+    ++block_first_pair[c.i / kBlockGrains + 1];
+    if (c.j / kBlockGrains != c.i / kBlockGrains) ++crossing_j_offset[c.j + 1];
   }
-  for (std::size_t b = 0; b < nb; ++b) {
-    block_first_pair[b + 1] += block_first_pair[b];
-    block_first_crossing[b + 1] += block_first_crossing[b];
-  }
-  const std::uint32_t nc = block_first_crossing[nb];
-  crossing_sums.assign(nc, ForceSums{});
-  crossing_touching.assign(nc, 0);
+  for (std::size_t b = 0; b < nb; ++b) block_first_pair[b + 1] += block_first_pair[b];
+  for (std::size_t g = 0; g < n_grains; ++g) crossing_j_offset[g + 1] += crossing_j_offset[g];
+  crossing_sums.assign(crossing_j_offset[n_grains], ForceSums{});  // stamp 0: never current
 
-  crossing_j_offset.assign(n_grains + 1, 0);
-  for (std::size_t g = 0; g < n_grains; ++g) crossing_j_offset[g + 1] = crossing_j_offset[g] + crossing_per_j[g];
-  crossing_entry.resize(nc);
-  std::vector<std::uint32_t> fill(crossing_j_offset.begin(), crossing_j_offset.end() - 1);
+  std::vector<std::uint32_t> next(crossing_j_offset.begin(), crossing_j_offset.end() - 1);
   crossing_slot.assign(p, kNotCrossing);
   touching_list.resize(p);
-  std::uint32_t e = 0;
   for (std::size_t q = 0; q < p; ++q)
-    if (pair[q].j / kBlockGrains != pair[q].i / kBlockGrains) {
-      crossing_slot[q] = e;
-      crossing_entry[fill[pair[q].j]++] = e++;
-    }
+    if (pair[q].j / kBlockGrains != pair[q].i / kBlockGrains) crossing_slot[q] = next[pair[q].j]++;
 }
 
 void WallContacts::reset_sizes(std::size_t blocks) {

@@ -29,25 +29,21 @@ struct PairContacts {
   std::vector<std::uint8_t> spring_live;
   std::vector<double> dashpot;      // c_n = 2 gamma sqrt(m_eff k_n), fixed per pair between rebuilds
 
-  // Pairs of block b (its grains as i) are [block_first_pair[b], block_first_pair[b+1]);
-  // its crossing pairs are numbered from block_first_crossing[b], in pair order.
+  // Pairs of block b (its grains as i) are [block_first_pair[b], block_first_pair[b+1]).
   std::vector<std::uint32_t> block_first_pair;
-  std::vector<std::uint32_t> block_first_crossing;
-  // Per pair: its crossing number, or kNotCrossing when j is in i's block.
+  // Per pair: its crossing slot, or kNotCrossing when j is in i's block.
   static constexpr std::uint32_t kNotCrossing = 0xffffffffu;
   std::vector<std::uint32_t> crossing_slot;
   // Scratch of the pair loop: block b lists its touching pairs in [block_first_pair[b], ...).
   std::vector<std::uint32_t> touching_list;
 
-  // This step's sums of each crossing pair for its j (see ForceSums); valid only
-  // where crossing_touching is 1 (pairs apart leave their slots as they were).
+  // The crossing slots, numbered in order of j and, for one j, in pair order:
+  // grain g's are [crossing_j_offset[g], crossing_j_offset[g+1]), so that its
+  // gather reads them in one run (the blocks' stores are the scattered side).
+  // A slot is valid only when it carries the current force evaluation's stamp
+  // (see ForceSums): pairs apart leave their slots as they were.
   std::vector<ForceSums> crossing_sums;
-  std::vector<std::uint8_t> crossing_touching;
-
-  // The crossing pairs where grain g is j:
-  // crossing_entry[crossing_j_offset[g] .. crossing_j_offset[g+1]).
   std::vector<std::uint32_t> crossing_j_offset;
-  std::vector<std::uint32_t> crossing_entry;
 
   std::size_t size() const { return pair.size(); }
   std::size_t blocks() const { return block_first_pair.size() - 1; }

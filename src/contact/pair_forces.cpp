@@ -64,8 +64,7 @@ template <class T>
   const V3<double> f_j{-f.x, -f.y, -f.z};
   const std::uint32_t e = a.crossing_slot[p];
   if (e != PairContacts::kNotCrossing) {
-    a.crossing_sums[e] = {{f_j.x, f_j.y, f_j.z, 1.0}, {torque_per_arm.x, torque_per_arm.y, torque_per_arm.z, 0.0}};
-    a.crossing_touching[e] = 1;
+    a.crossing_sums[e] = {{f_j.x, f_j.y, f_j.z, 1.0}, {torque_per_arm.x, torque_per_arm.y, torque_per_arm.z, a.stamp}};
   } else {
     add_to_sums(a.sums[j], f_j, a.xr[j].r, torque_per_arm);
   }
@@ -136,8 +135,7 @@ void law_one_at_a_time(const ContactLaw& law, double dt, const PairForceArrays& 
   const std::uint32_t e = a.crossing_slot[p];
   if (e != PairContacts::kNotCrossing) {
     _mm256_store_pd(a.crossing_sums[e].f, f_j);
-    _mm256_store_pd(a.crossing_sums[e].t, t_row);
-    a.crossing_touching[e] = 1;
+    _mm256_store_pd(a.crossing_sums[e].t, _mm256_blend_pd(t_row, _mm256_set1_pd(a.stamp), 0b1000));
   } else {
     add_row_to(a.sums[j].f, f_j);
     add_row_to(a.sums[j].t, _mm256_mul_pd(_mm256_broadcast_sd(&a.xr[j].r), t_row));
@@ -261,14 +259,13 @@ bool pair_forces_use_lanes4() {
 void set_pair_forces_scalar(bool force_scalar) { g_force_scalar.store(force_scalar, std::memory_order_relaxed); }
 
 std::size_t add_block_pair_forces(const ContactLaw& law, double dt, const PairForceArrays& a, std::uint32_t p_begin,
-                                  std::uint32_t p_end, std::uint32_t crossing_begin, std::uint32_t crossing_end) {
+                                  std::uint32_t p_end) {
   // First the block's touching pairs (whether a pair within the skin touches
   // is a coin toss, better kept out of the law's loop), then the law on them.
   std::uint32_t* list = a.touching_list + p_begin;
   const bool four = pair_forces_use_lanes4();
   const std::uint32_t m = four ? find_touching_four_at_a_time(a, p_begin, p_end, list)
                                : find_touching_one_at_a_time(a, p_begin, p_end, list);
-  std::fill(a.crossing_touching + crossing_begin, a.crossing_touching + crossing_end, std::uint8_t{0});
   if (four)
     law_four_at_a_time(law, dt, a, list, m);
   else

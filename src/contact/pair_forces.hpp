@@ -27,7 +27,7 @@ struct PairForceArrays {
   ForceSums* sums;           // per grain
   const std::uint32_t* crossing_slot;
   ForceSums* crossing_sums;  // per crossing pair, for its j
-  std::uint8_t* crossing_touching;
+  double stamp;              // this force evaluation's, for the crossing slots it writes
   std::uint32_t* touching_list;  // scratch, one slot per pair
 };
 
@@ -37,7 +37,7 @@ struct PairForceArrays {
 // contacts at a time where the CPU has AVX2, one at a time elsewhere; both
 // give the same bits (see lanes.hpp).
 std::size_t add_block_pair_forces(const ContactLaw& law, double dt, const PairForceArrays& a, std::uint32_t p_begin,
-                                  std::uint32_t p_end, std::uint32_t crossing_begin, std::uint32_t crossing_end);
+                                  std::uint32_t p_end);
 
 // Whether this CPU can run the four-lane law, and whether add_block_pair_forces
 // does; set_pair_forces_scalar(true) makes it run one lane (validation compares the two).

@@ -234,10 +234,9 @@ void Simulation::compute_forces(double half_kick) {
                                     sums,
                                     pairs_.crossing_slot.data(),
                                     pairs_.crossing_sums.data(),
-                                    pairs_.crossing_touching.data(),
+                                    static_cast<double>(++force_evaluations_),
                                     pairs_.touching_list.data()};
   const ForceSums* crossing_sums = pairs_.crossing_sums.data();
-  const std::uint8_t* crossing_touching = pairs_.crossing_touching.data();
 
   // Each block, on one thread: body forces, its pairs in pair order, then its
   // grains' wall contacts (see PairContacts).
@@ -251,8 +250,7 @@ void Simulation::compute_forces(double half_kick) {
       const Vec3 body = mass[g] * (gravity - drag * v[g]);
       sums[g] = {{body.x(), body.y(), body.z(), 0.0}, {0.0, 0.0, 0.0, 0.0}};
     }
-    touching += add_block_pair_forces(law, dt, pair_arrays, pairs_.block_first_pair[b], pairs_.block_first_pair[b + 1],
-                                      pairs_.block_first_crossing[b], pairs_.block_first_crossing[b + 1]);
+    touching += add_block_pair_forces(law, dt, pair_arrays, pairs_.block_first_pair[b], pairs_.block_first_pair[b + 1]);
 
     for (std::size_t wi = 0; wi < walls_.size(); ++wi) {
       auto& wc = wall_contacts_[wi];
@@ -287,13 +285,9 @@ void Simulation::compute_forces(double half_kick) {
 #pragma omp parallel for schedule(static)
   for (std::size_t g = 0; g < n; ++g) {
     ForceSums s = sums[g];
-    const std::uint32_t q_end = pairs_.crossing_j_offset[g + 1];
-    for (std::uint32_t q = pairs_.crossing_j_offset[g]; q < q_end; ++q) {
-      const std::uint32_t e = pairs_.crossing_entry[q];
-      if (!crossing_touching[e]) continue;  // its slot holds an old value
-      for (int c = 0; c < 4; ++c) s.f[c] += crossing_sums[e].f[c];
-      for (int c = 0; c < 3; ++c) s.t[c] += r[g] * crossing_sums[e].t[c];
-    }
+    const std::uint32_t e_end = pairs_.crossing_j_offset[g + 1];
+    for (std::uint32_t e = pairs_.crossing_j_offset[g]; e < e_end; ++e)
+      add_crossing_slot(s, crossing_sums[e], pair_arrays.stamp, r[g]);
     force[g] = Vec3(s.f[0], s.f[1], s.f[2]);
     torque[g] = Vec3(s.t[0], s.t[1], s.t[2]);
     coordination[g] = touching_count(s);

@@ -132,6 +132,7 @@ class Simulation {
   PairContacts pairs_;
   std::vector<PositionRadius> position_radius_;
   std::vector<ForceSums> force_sums_;  // the force pass's per-grain sums, copied out by its gather
+  std::uint64_t force_evaluations_ = 0;  // stamps the crossing slots (see ForceSums)
   std::vector<WallContacts> wall_contacts_;  // one per wall
   std::vector<std::uint16_t> coordination_;
   std::vector<std::uint32_t> removed_ids_;
