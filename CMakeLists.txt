@@ -66,8 +66,9 @@ add_dependencies(hopperflow_lib hopperflow_version)
 target_include_directories(hopperflow_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hopperflow_lib PUBLIC PkgConfig::BULLET Eigen3::Eigen OpenMP::OpenMP_CXX
   ${HDF5_C_LIBRARIES} Boost::program_options hopperflow_warnings)
-# sqrt without errno: a pure instruction, which the four-lane law needs to stay in one register.
-target_compile_options(hopperflow_lib PRIVATE -fno-math-errno)
+# sqrt without errno: a pure instruction, which the lanes of the law need to stay in one register.
+# No fused multiply-adds, whatever -march says: the one-lane law must round as the four lanes do (lanes.hpp).
+target_compile_options(hopperflow_lib PRIVATE -fno-math-errno -ffp-contract=off)
 target_compile_definitions(hopperflow_lib PUBLIC ${HDF5_DEFINITIONS}
   HOPPERFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
