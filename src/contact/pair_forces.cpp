@@ -85,28 +85,32 @@ void law_one_at_a_time(const ContactLaw& law, double dt, const PairForceArrays& 
   }
 }
 
+// Four rows (x, y, z, w) into lanes x, y, z and w; transpose_to_rows undoes it.
+[[gnu::always_inline, gnu::target("avx2")]] inline void rows_to_lanes(__m256d r0, __m256d r1, __m256d r2, __m256d r3,
+                                                                      V3<Lanes4>& x, Lanes4& w) {
+  const __m256d xz01 = _mm256_unpacklo_pd(r0, r1), yw01 = _mm256_unpackhi_pd(r0, r1);
+  const __m256d xz23 = _mm256_unpacklo_pd(r2, r3), yw23 = _mm256_unpackhi_pd(r2, r3);
+  x.x = _mm256_permute2f128_pd(xz01, xz23, 0x20);
+  x.z = _mm256_permute2f128_pd(xz01, xz23, 0x31);
+  x.y = _mm256_permute2f128_pd(yw01, yw23, 0x20);
+  w = _mm256_permute2f128_pd(yw01, yw23, 0x31);
+}
+
 // Four (x, y, z, r) records into lanes x, y, z and r.
 [[gnu::always_inline, gnu::target("avx2")]] inline void transpose_records(const PositionRadius* const rec[4],
                                                                           V3<Lanes4>& x, Lanes4& r) {
-  const __m256d r0 = _mm256_load_pd(rec[0]->x.data()), r1 = _mm256_load_pd(rec[1]->x.data());
-  const __m256d r2 = _mm256_load_pd(rec[2]->x.data()), r3 = _mm256_load_pd(rec[3]->x.data());
-  const __m256d xz01 = _mm256_unpacklo_pd(r0, r1), yr01 = _mm256_unpackhi_pd(r0, r1);
-  const __m256d xz23 = _mm256_unpacklo_pd(r2, r3), yr23 = _mm256_unpackhi_pd(r2, r3);
-  x.x = _mm256_permute2f128_pd(xz01, xz23, 0x20);
-  x.z = _mm256_permute2f128_pd(xz01, xz23, 0x31);
-  x.y = _mm256_permute2f128_pd(yr01, yr23, 0x20);
-  r = _mm256_permute2f128_pd(yr01, yr23, 0x31);
+  rows_to_lanes(_mm256_load_pd(rec[0]->x.data()), _mm256_load_pd(rec[1]->x.data()), _mm256_load_pd(rec[2]->x.data()),
+                _mm256_load_pd(rec[3]->x.data()), x, r);
 }
 
 // Four 3-vectors into lanes x, y, z; the masked load reads no byte past each vector.
 [[gnu::always_inline, gnu::target("avx2")]] inline V3<Lanes4> gather(const Vec3* a, const std::uint32_t g[4]) {
   const __m256i xyz = _mm256_setr_epi64x(-1, -1, -1, 0);
-  const __m256d r0 = _mm256_maskload_pd(a[g[0]].data(), xyz), r1 = _mm256_maskload_pd(a[g[1]].data(), xyz);
-  const __m256d r2 = _mm256_maskload_pd(a[g[2]].data(), xyz), r3 = _mm256_maskload_pd(a[g[3]].data(), xyz);
-  const __m256d xz01 = _mm256_unpacklo_pd(r0, r1), y01 = _mm256_unpackhi_pd(r0, r1);
-  const __m256d xz23 = _mm256_unpacklo_pd(r2, r3), y23 = _mm256_unpackhi_pd(r2, r3);
-  return {_mm256_permute2f128_pd(xz01, xz23, 0x20), _mm256_permute2f128_pd(y01, y23, 0x20),
-          _mm256_permute2f128_pd(xz01, xz23, 0x31)};
+  V3<Lanes4> x;
+  Lanes4 unused;
+  rows_to_lanes(_mm256_maskload_pd(a[g[0]].data(), xyz), _mm256_maskload_pd(a[g[1]].data(), xyz),
+                _mm256_maskload_pd(a[g[2]].data(), xyz), _mm256_maskload_pd(a[g[3]].data(), xyz), x, unused);
+  return x;
 }
 
 // Lanes x, y, z and a fourth lane into four rows (x, y, z, w), one per contact.
