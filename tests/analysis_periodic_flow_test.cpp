@@ -145,13 +145,16 @@ TEST(AnalysisLinearField, HalfPlaneVelocityOfALinearFieldIsExact) {
   const auto& vz = r.get("/halfplane/mean/vertical_velocity");
   const auto& vr = r.get("/halfplane/mean/radial_velocity");
   const auto& c = r.get("/halfplane/mean/coordination");
+  // The fields are recorded in single precision (docs/ANALYSIS.md): exact up to MLS round-off
+  // (1e-9) plus the half ulp of float rounding.
+  auto recorded = [](double exact) { return 1e-9 + std::abs(exact) * 0x1p-24; };
   int present = 0;
   for (std::size_t i = 0; i < rr.size(); ++i) {
     if (!std::isfinite(vz[i])) continue;
     ++present;
-    EXPECT_NEAR(vz[i], -1 - 0.05 * zz[i], 1e-9);
-    EXPECT_NEAR(vr[i], 0.1 * rr[i], 1e-9);
-    EXPECT_NEAR(c[i], 6, 1e-9);
+    EXPECT_NEAR(vz[i], -1 - 0.05 * zz[i], recorded(-1 - 0.05 * zz[i]));
+    EXPECT_NEAR(vr[i], 0.1 * rr[i], recorded(0.1 * rr[i]));
+    EXPECT_NEAR(c[i], 6, recorded(6));
   }
   EXPECT_GT(present, static_cast<int>(rr.size() / 2));
   // Points above the free surface (z = 20 - 0.5 at most) stay missing rather than extrapolated.

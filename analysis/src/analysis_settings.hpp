@@ -2,6 +2,7 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <string>
 
 #include "eulerian_sampler.hpp"
 
@@ -30,6 +31,7 @@ struct AnalysisSettings {
   double discharge_fit_max_fraction = 0.8;  // ... and while less than this fraction has passed
   double body_margin = 5;             // "body" of the hopper: this far (D) from wall, outlet and free surface
   int threads = 0;                    // OpenMP threads; 0: OpenMP's default
+  std::string source = "auto";        // fields from: frames, eulerian (the in-situ record), auto (the record if any)
   // Called after each frame with (frames done, frames total); the command prints rate and ETA.
   std::function<void(std::size_t, std::size_t)> progress;
 };

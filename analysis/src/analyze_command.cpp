@@ -118,6 +118,9 @@ int hf::app::analyze_main(int argc, char** argv) {
     ("body-margin", po::value(&s.body_margin)->default_value(s.body_margin),
        "hopper body for the body means: this far (D) from wall, outlet and free surface")
     ("threads", po::value(&s.threads)->default_value(s.threads), "OpenMP threads (0: OpenMP default)")
+    ("source", po::value(&s.source)->default_value(s.source),
+       "where the Eulerian fields come from: eulerian (the run's in-situ record /eulerian, output.eulerian = on), "
+       "frames (sampled from the frames in the window), auto (the record when the run has one)")
     ("quiet,q", po::bool_switch(&quiet), "no progress on stderr");
   // clang-format on
   po::options_description hidden;

@@ -7,17 +7,14 @@
 #include <stdexcept>
 
 #include "core/version.hpp"
+#include "eulerian_record.hpp"
 #include "measurements.hpp"
+#include "sampling_settings.hpp"
 
 namespace hf::analysis {
 namespace {
 
-std::string text(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
+std::string text(double v) { return settings_text(v); }
 
 void require(bool ok, const std::string& option, double value, const std::string& range) {
   if (!ok) throw std::invalid_argument(option + " = " + text(value) + ": accepted range " + range);
@@ -39,35 +36,54 @@ void validate(const AnalysisSettings& s) {
   require(s.stack_bins >= 0, "--stack-bins", s.stack_bins, "[0, inf) (0: automatic)");
   require(s.body_margin >= 0, "--body-margin", s.body_margin, "[0, inf) D");
   require(s.threads >= 0, "--threads", s.threads, "[0, inf)");
+  if (s.source != "auto" && s.source != "frames" && s.source != "eulerian")
+    throw std::invalid_argument("--source = " + s.source + ": accepted: auto, frames, eulerian");
   require(!std::isfinite(s.probe_below_surface) || s.probe_below_surface >= 0, "--probe-below-surface",
           s.probe_below_surface, "[0, inf) D");
 }
 
 std::map<std::string, std::string> settings_record(const AnalysisSettings& s, double ws, double we) {
-  return {{"mls_radius", text(s.sampler.mls.radius)},
-          {"mls_min_neighbours", text(s.sampler.mls.min_neighbours)},
-          {"mls_max_offset", text(s.sampler.mls.max_offset)},
-          {"mls_min_rcond", text(s.sampler.mls.min_rcond)},
-          {"sf_cutoff", text(s.sampler.sf_cutoff)},
-          {"sf_sigma", text(s.sampler.sf_sigma)},
-          {"half_planes", text(s.half_planes)},
-          {"grid_spacing", text(s.grid_spacing)},
-          {"grid_points", text(s.grid_points)},
-          {"axis_spacing", text(s.axis_spacing)},
-          {"window_start", text(ws)},
-          {"window_end", text(we)},
-          {"probe_z", text(s.probe_z)},
-          {"probe_below_surface", text(s.probe_below_surface)},
-          {"probe_r", text(s.probe_r)},
-          {"max_lag", text(s.max_lag)},
-          {"periodic_threshold", text(s.periodic_threshold)},
-          {"stack_periods", text(s.stack_periods)},
-          {"stack_bins", text(s.stack_bins)},
-          {"discharge_fit_start", text(s.discharge_fit_start)},
-          {"discharge_fit_end", text(s.discharge_fit_end)},
-          {"discharge_fit_max_fraction", text(s.discharge_fit_max_fraction)},
-          {"body_margin", text(s.body_margin)},
-          {"analysis_version", version()}};
+  std::map<std::string, std::string> r = sampling_settings_record(s);
+  r.insert({{"window_start", text(ws)},
+            {"window_end", text(we)},
+            {"probe_z", text(s.probe_z)},
+            {"probe_below_surface", text(s.probe_below_surface)},
+            {"probe_r", text(s.probe_r)},
+            {"max_lag", text(s.max_lag)},
+            {"periodic_threshold", text(s.periodic_threshold)},
+            {"stack_periods", text(s.stack_periods)},
+            {"stack_bins", text(s.stack_bins)},
+            {"discharge_fit_start", text(s.discharge_fit_start)},
+            {"discharge_fit_end", text(s.discharge_fit_end)},
+            {"discharge_fit_max_fraction", text(s.discharge_fit_max_fraction)},
+            {"body_margin", text(s.body_margin)},
+            {"analysis_version", version()}});
+  return r;
+}
+
+// The Eulerian fields of the window: from the run's in-situ record (--source eulerian, or auto
+// when it has one) or from its frames.
+EulerianSeries eulerian_series(const RunFile& run, const HopperGeometry& hopper, double ws, double we,
+                               const AnalysisSettings& settings) {
+  const bool record = has_eulerian_record(run);
+  if (settings.source == "eulerian" && !record)
+    throw std::invalid_argument("--source eulerian: " + run.path() +
+                                " has no in-situ record /eulerian (output.eulerian = on); accepted: frames, auto");
+  if (record && settings.source != "frames") {
+    EulerianSeries s = read_eulerian_record(run, hopper, ws, we, settings);
+    if (s.n_t() < 4)
+      throw std::invalid_argument("window [" + text(ws) + ", " + text(we) + "] holds " + std::to_string(s.n_t()) +
+                                  " samples of the in-situ record (at least 4 needed)");
+    return s;
+  }
+  const auto frames = frames_in_window(run, ws, we);
+  if (frames.size() < 4) {
+    std::string range = run.frames().empty() ? "no frames"
+                                             : "frames span [" + text(run.frames().front().time) + ", " + text(run.frames().back().time) + "]";
+    throw std::invalid_argument("window [" + text(ws) + ", " + text(we) + "] holds " + std::to_string(frames.size()) +
+                                " frames (at least 4 needed); the run's " + range);
+  }
+  return run_eulerian_pass(run, hopper, frames, settings);
 }
 
 }  // namespace
@@ -85,20 +101,14 @@ AnalysisResult analyze_run(const std::string& run_path, const AnalysisSettings& 
   const double ws = std::isfinite(settings.window_start) ? settings.window_start : run.config_real("output.window_start");
   const double we = std::isfinite(settings.window_end) ? settings.window_end : run.config_real("output.window_end");
   if (!(we > ws)) throw std::invalid_argument("window [" + text(ws) + ", " + text(we) + "]: the end must be after the start");
-  const auto frames = frames_in_window(run, ws, we);
-  if (frames.size() < 4) {
-    std::string range = run.frames().empty() ? "no frames"
-                                             : "frames span [" + text(run.frames().front().time) + ", " + text(run.frames().back().time) + "]";
-    throw std::invalid_argument("window [" + text(ws) + ", " + text(we) + "] holds " + std::to_string(frames.size()) +
-                                " frames (at least 4 needed); the run's " + range);
-  }
+  const EulerianSeries series = eulerian_series(run, hopper, ws, we, settings);
 
   AnalysisResult out;
   out.run_path = run_path;
   out.run_config = run.config();
   out.settings = settings_record(settings, ws, we);
+  out.settings["source"] = has_eulerian_record(run) && settings.source != "frames" ? "eulerian" : "frames";
 
-  const EulerianSeries series = run_eulerian_pass(run, hopper, frames, settings);
   const std::size_t n_t = series.n_t(), n_p = series.n_planes(), n_pts = series.n_points();
   out.put("/time", series.time, {n_t}, "time", "frame times of the observation window");
   out.put("/surface_height", series.surface, {n_t}, "D", "free-surface height near the axis (highest grain in contact within the MLS radius)");
@@ -119,11 +129,9 @@ AnalysisResult analyze_run(const std::string& run_path, const AnalysisSettings& 
   out.summary["hopper_angle"] = hopper.angle_deg;
   out.summary["hopper_height"] = hopper.height;
 
-  const char* plane_names[kPlaneQuantities] = {"vertical_velocity", "radial_velocity", "speed", "coordination", "solid_fraction"};
-  const char* plane_units[kPlaneQuantities] = {"D/time", "D/time", "D/time", "1", "1"};
   for (int q = 0; q < kPlaneQuantities; ++q)
-    out.put(std::string("/halfplane/series/") + plane_names[q], series.plane[q], {n_t, n_p, n_pts}, plane_units[q],
-            std::string(plane_names[q]) + " at every half-plane point [time][half-plane][point] (NaN: too few grains)", true);
+    out.put(std::string("/halfplane/series/") + kPlaneNames[q], series.plane[q], {n_t, n_p, n_pts}, kPlaneUnits[q],
+            std::string(kPlaneNames[q]) + " at every half-plane point [time][half-plane][point] (NaN: too few grains)", true);
 
   measure_mean_fields(series, hopper, settings, out);
   const ProbeContext probe = measure_periodicity(series, settings, out);

@@ -2,16 +2,15 @@
 #include <vector>
 
 #include "analysis_settings.hpp"
+#include "eulerian_points.hpp"
 #include "run_file.hpp"
 #include "sampling_grid.hpp"
 
 namespace hf::analysis {
 
-// Quantities of the Eulerian fields, in the order of the series arrays.
-enum AxisQuantity { kAxisSpeed, kAxisVz, kAxisCoordination, kAxisSolidFraction, kAxisQuantities };
-enum PlaneQuantity { kPlaneVz, kPlaneVr, kPlaneSpeed, kPlaneCoordination, kPlaneSolidFraction, kPlaneQuantities };
-
-// The fields at the fixed points for every frame of the window (NaN where MLS is missing).
+// The fields at the fixed points for every sample of the window (NaN where MLS is missing), from
+// the run's frames (run_eulerian_pass) or from its in-situ record (eulerian_record.hpp); both hold
+// the single-precision values of FrameFields.
 struct EulerianSeries {
   std::vector<double> time;            // [n_t]
   std::vector<double> surface;         // [n_t] free-surface height near the axis (NaN: no grain there)
@@ -24,11 +23,10 @@ struct EulerianSeries {
   std::size_t n_z() const { return axis_z.size(); }
   std::size_t n_planes() const { return grid.theta.size(); }
   std::size_t n_points() const { return grid.size(); }
-};
 
-// The free surface near the axis: the highest grain in contact (coordination >= 1) within
-// `radius` of the axis; grains in free flight do not count. NaN when there is none.
-double free_surface_height(const Frame& frame, double radius);
+  void start(const EulerianPoints& points, std::size_t n_t);  // grids and arrays for n_t samples
+  void store(std::size_t t, const FrameFields& fields);       // sample t
+};
 
 // Frames of the run inside [start, end] (a tolerance of 1e-9 time units on both ends).
 std::vector<std::size_t> frames_in_window(const RunFile& run, double start, double end);

@@ -9,10 +9,6 @@ namespace hf::analysis {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-const char* kPlaneNames[kPlaneQuantities] = {"vertical_velocity", "radial_velocity", "speed", "coordination",
-                                             "solid_fraction"};
-const char* kPlaneUnits[kPlaneQuantities] = {"D/time", "D/time", "D/time", "1", "1"};
-const char* kAxisNames[kAxisQuantities] = {"speed", "vertical_velocity", "coordination", "solid_fraction"};
 const char* kAxisUnits[kAxisQuantities] = {"D/time", "D/time", "1", "1"};
 
 double finite_mean(const std::vector<double>& v) {

@@ -36,6 +36,7 @@ class RunFile {
   const std::vector<FrameInfo>& frames() const { return frames_; }  // sorted by time
   DischargeRecord discharge() const;
   Frame read_frame(std::size_t index) const;
+  hid_t handle() const { return file_; }  // for readers of optional groups (eulerian_record.hpp)
 
  private:
   std::string path_;

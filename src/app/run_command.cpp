@@ -17,6 +17,7 @@
 #include "core/config.hpp"
 #include "core/log.hpp"
 #include "io/io_error.hpp"
+#include "in_situ_sampler.hpp"
 #include "sim/run_driver.hpp"
 
 namespace {
@@ -142,6 +143,7 @@ int hf::app::run_main(int argc, char** argv) {
     req.config = config;
     req.resume = resume;
     req.stop = &g_stop;
+    req.observers.push_back(&hf::analysis::make_in_situ_sampler);
     // One progress line per stage (src/app/progress.hpp: in place on a terminal).
     std::unique_ptr<hf::app::Progress> bar;
     std::string bar_stage;

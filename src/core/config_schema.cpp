@@ -110,6 +110,8 @@ const std::vector<ConfigKey>& Config::schema() {
       real_key("output.discharge_interval", "0.01", 0, kInf, MinOpen, "time between records of the discharge curve"),
       real_key("output.checkpoint_interval", "1", 0, kInf, MinOpen, "simulated time between checkpoints"),
       choice_key("output.precision", "float32", {"float32", "float64"}, "floating-point type of the frame datasets"),
+      choice_key("output.eulerian", "off", {"off", "on"}, "in-situ Eulerian sampling: at every output.interval in the window, the fields `hopperflow analyze` computes from frames (MLS velocity and coordination, Gaussian solid fraction on the axis and the 8 half-planes, default analysis settings) are computed during the run and appended to /eulerian of run.h5 (docs/ANALYSIS.md)"),
+      choice_key("output.window_frames", "auto", {"auto", "on", "off"}, "full frames every output.interval inside the window: auto = on without output.eulerian, off with it (frames then only every output.coarse_interval, for ParaView)"),
       int_key("run.threads", "2", 1, 256, "OpenMP threads"),
       real_key("hopper.mesh_smooth_angle", "10", 0, 90, Closed, "mesh walls: touches of one grain whose normals differ by less than this (degrees) are one contact (facets of a smooth surface); sharper creases keep one per face"),
   };
@@ -131,6 +133,8 @@ void validate_cross_keys(const Config& c) {
     fail("output.window_start", "must be <= output.window_end = '" + c.str("output.window_end") + "'");
   if (c.real("output.interval") > c.real("output.coarse_interval"))
     fail("output.interval", "must be <= output.coarse_interval = '" + c.str("output.coarse_interval") + "'");
+  if (c.str("output.eulerian") == "on" && c.str("world.walls") != "hopper")
+    fail("output.eulerian", "samples the hopper's analysis grid; accepted: off, or world.walls = hopper");
   if (c.str("world.walls") == "hopper" && c.str("hopper.mesh").empty()) {
     // The analytic cone widens upwards by 2 H / tan(alpha) in diameter, so the inlet is wider than the
     // outlet for every L, H > 0 and alpha < 90 except where that width is lost in rounding against L

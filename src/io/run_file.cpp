@@ -13,6 +13,7 @@
 #include "core/log.hpp"
 #include "core/version.hpp"
 #include "io/h5.hpp"
+#include "io/series_group.hpp"
 #include "io/xdmf.hpp"
 
 namespace hf {
@@ -69,6 +70,7 @@ struct RunFileWriter::State {
   h5::Id file;
   h5::Id frames;
   h5::Id discharge[3];
+  std::map<std::string, SeriesGroup> series;
   hid_t float_type = H5T_IEEE_F32LE;
   int float_bytes = 4;
   std::size_t next_frame = 0;
@@ -260,6 +262,11 @@ RunFileWriter RunFileWriter::reopen_for_resume(const std::string& path, double t
   for (auto& d : s->discharge)
     if (H5Dset_extent(d, &keep) < 0) h5::fail(path, "truncating the discharge record");
   s->discharge_len = keep;
+  for (const auto& group : SeriesGroup::find_all(s->file, path)) {
+    SeriesGroup g = SeriesGroup::open(s->file, group, path);
+    g.truncate_after(time);
+    s->series.emplace(group, std::move(g));
+  }
   s->flush_all();
   write_xdmf(s->xdmf, std::filesystem::path(path).filename().string(), s->xdmf_frames);
   return RunFileWriter(std::move(s));
@@ -367,6 +374,33 @@ void RunFileWriter::append_frame(double time, const Particles& p, const std::vec
   write_xdmf(s.xdmf, std::filesystem::path(path).filename().string(), s.xdmf_frames);
 }
 
+void RunFileWriter::create_series(const SeriesLayout& layout) {
+  State& s = *s_;
+  s.require_open();
+  s.series.emplace(layout.group, SeriesGroup::create(s.file, layout, s.path));
+}
+
+bool RunFileWriter::has_series(const std::string& group) const { return s_->series.count(group) > 0; }
+
+std::size_t RunFileWriter::series_rows(const std::string& group) const {
+  auto it = s_->series.find(group);
+  return it == s_->series.end() ? 0 : it->second.rows();
+}
+
+std::vector<double> RunFileWriter::series_constant(const std::string& group, const std::string& name) const {
+  auto it = s_->series.find(group);
+  if (it == s_->series.end()) throw IoError(s_->path + ": no time-series group " + group);
+  return it->second.constant(name);
+}
+
+void RunFileWriter::append_series(const std::string& group, double time, const std::vector<const float*>& rows) {
+  State& s = *s_;
+  s.require_open();
+  auto it = s.series.find(group);
+  if (it == s.series.end()) throw IoError(s.path + ": no time-series group " + group);
+  it->second.append(time, rows);
+}
+
 void RunFileWriter::flush() {
   s_->require_open();
   s_->flush_all();
@@ -377,6 +411,7 @@ void RunFileWriter::close() {
   s_->flush_all();
   s_->frames.reset();
   for (auto& d : s_->discharge) d.reset();
+  s_->series.clear();
   const hid_t f = s_->file.release();  // closed here with a checked call
   if (H5Fclose(f) < 0) h5::fail(s_->path, "closing");
 }

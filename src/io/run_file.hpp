@@ -8,6 +8,8 @@
 //   /frames/NNNNNN       attribute `time` (float64); datasets, rows sorted by grain id:
 //                        id uint32 [n], position/velocity/angular_velocity [n,3] and diameter [n]
 //                        (float32 or float64 per output.precision), coordination uint16 [n]
+//   /eulerian            optional: the in-situ Eulerian record (output.eulerian), a time-series
+//                        group (series_group.hpp; layout in docs/ANALYSIS.md)
 //   run.xdmf beside it   the frames for ParaView, rewritten (atomically) after each frame
 //
 // Surviving kill -9. Without SWMR (which cannot create the per-frame groups) HDF5 promises
@@ -35,6 +37,7 @@
 
 #include "core/config.hpp"
 #include "core/particles.hpp"
+#include "io/series_group.hpp"
 
 namespace hf {
 
@@ -68,6 +71,14 @@ class RunFileWriter {
   // Buffers one discharge record; blocks of records are written as they fill and at every
   // frame and flush.
   void append_discharge(double time, double grains_passed, double mass_passed);
+
+  // Time-series groups (series_group.hpp), such as the in-situ Eulerian record: created once,
+  // one row appended per record, flushed with the file, truncated on resume with the frames.
+  void create_series(const SeriesLayout& layout);
+  bool has_series(const std::string& group) const;  // created, or found by reopen_for_resume
+  std::size_t series_rows(const std::string& group) const;
+  std::vector<double> series_constant(const std::string& group, const std::string& name) const;
+  void append_series(const std::string& group, double time, const std::vector<const float*>& rows);
 
   // Writes buffered records and flushes to disk. Call it before writing a checkpoint so that
   // the run file holds everything up to the checkpoint time.

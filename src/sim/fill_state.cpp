@@ -70,10 +70,15 @@ void write_fill_state(const std::string& path, const std::string& key, const Fil
 
 std::optional<FillState> read_fill_state(const std::string& path, const std::string& key, double density) {
   if (!std::filesystem::exists(path)) return std::nullopt;
+  FillState s = read_packing(path, density);
+  if (s.info["fill.key"] != key) return std::nullopt;
+  s.info.erase("fill.key");
+  return s;
+}
+
+FillState read_packing(const std::string& path, double density) {
   h5::quiet();
   h5::Id file(h5::check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), path, "opening"), H5Fclose);
-  auto attrs = h5::read_all_string_attrs(file, path);
-  if (attrs["fill.key"] != key) return std::nullopt;
   h5::Id g = h5::open_group(file, "grains", path);
   const auto d = h5::read_doubles(g, "diameter", path);
   const auto x = h5::read_vec3s(g, "position", path);
@@ -82,9 +87,11 @@ std::optional<FillState> read_fill_state(const std::string& path, const std::str
   if (x.size() != d.size() || v.size() != d.size() || w.size() != d.size())
     throw IoError(path + ": /grains datasets of different lengths");
   FillState s;
-  for (std::size_t k = 0; k < d.size(); ++k) s.grains.add(x[k], d[k], density, v[k], w[k]);
-  attrs.erase("fill.key");
-  s.info = std::move(attrs);
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    if (!(d[k] > 0)) throw IoError(path + ": /grains/diameter[" + std::to_string(k) + "] is not > 0");
+    s.grains.add(x[k], d[k], density, v[k], w[k]);
+  }
+  s.info = h5::read_all_string_attrs(file, path);
   return s;
 }
 

@@ -30,5 +30,8 @@ void write_fill_state(const std::string& path, const std::string& key, const Fil
                       const std::map<std::string, std::string>& info, double density);
 // The state when `path` exists and its key matches; nullopt when absent or keyed otherwise.
 std::optional<FillState> read_fill_state(const std::string& path, const std::string& key, double density);
+// Any such file, whatever its key (a packing shipped or made by another config, given as
+// sample.source); its fill.key stays in `info`. Throws IoError naming the file.
+FillState read_packing(const std::string& path, double density);
 
 }  // namespace hf

@@ -2,9 +2,14 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "core/config.hpp"
+#include "io/run_file.hpp"
+#include "sim/discharge_observer.hpp"
+#include "sim/output_schedule.hpp"
 
 namespace hf {
 
@@ -26,11 +31,26 @@ struct RunProgress {
   double ke_per_grain = -1;  // fill only
 };
 
+// What an observer made by the driver may use: the run's config, its open run file (when
+// `resumed`, its records are already cut to the checkpoint), the time step and the window.
+struct ObserverContext {
+  const Config& config;
+  RunFileWriter& writer;
+  bool resumed;
+  double dt;
+  WindowSchedule window;  // every output.interval in [output.window_start, output.window_end]
+};
+// Makes an observer of the discharge once the run file is open, or returns null when the config
+// does not ask for it. The in-situ Eulerian sampler comes this way from the analysis library,
+// which the engine does not depend on (the command line passes it).
+using ObserverFactory = std::function<std::unique_ptr<DischargeObserver>(const ObserverContext& context)>;
+
 struct RunRequest {
   Config config;
   bool resume = false;
   const std::atomic<bool>* stop = nullptr;  // set by SIGINT/SIGTERM: checkpoint and return
   std::function<void(const RunProgress&)> progress;
+  std::vector<ObserverFactory> observers;   // after the discharge record and the frames
 };
 
 struct RunSummary {

@@ -1,0 +1,118 @@
+#include "in_situ_sampler.hpp"
+
+#include <omp.h>
+
+#include <limits>
+#include <numbers>
+#include <optional>
+
+#include "core/version.hpp"
+#include "eulerian_points.hpp"
+#include "hopper_geometry.hpp"
+#include "sampling_settings.hpp"
+
+namespace hf::analysis {
+namespace {
+
+// The grains as `hopperflow analyze` reads them from a frame: rows in id order, positions and
+// velocities rounded to output.precision, volume from the diameter as the reader computes it.
+void frame_of(const Particles& g, const std::vector<std::uint16_t>& coordination, bool single, double time,
+              Frame& f) {
+  std::vector<std::size_t> order(g.next_id, std::numeric_limits<std::size_t>::max());
+  for (std::size_t i = 0; i < g.size(); ++i) order[g.id[i]] = i;
+  f.time = time;
+  f.resize(g.size());
+  auto round = [single](double v) { return single ? static_cast<double>(static_cast<float>(v)) : v; };
+  std::size_t r = 0;
+  for (std::size_t slot : order) {
+    if (slot == std::numeric_limits<std::size_t>::max()) continue;
+    f.id[r] = g.id[slot];
+    f.x[r] = round(g.position[slot].x());
+    f.y[r] = round(g.position[slot].y());
+    f.z[r] = round(g.position[slot].z());
+    f.vx[r] = round(g.velocity[slot].x());
+    f.vy[r] = round(g.velocity[slot].y());
+    f.vz[r] = round(g.velocity[slot].z());
+    f.coordination[r] = coordination.size() == g.size() ? coordination[slot] : 0.0;
+    const double d = 2.0 * g.radius[slot];
+    f.volume[r] = std::numbers::pi / 6 * d * d * d;
+    ++r;
+  }
+}
+
+class InSituSampler final : public DischargeObserver {
+ public:
+  InSituSampler(const ObserverContext& ctx)
+      : writer_(ctx.writer),
+        window_(ctx.window),
+        dt_(ctx.dt),
+        single_(ctx.config.str("output.precision") == "float32"),
+        hopper_(HopperGeometry::from_config(ctx.config.values())),
+        settings_(in_situ_settings()),
+        sampler_(settings_.sampler) {
+    // A resumed run keeps the axis of its first sample (the free surface then set its top).
+    if (ctx.resumed && writer_.has_series(kEulerianGroup))
+      points_.emplace(hopper_, settings_, writer_.series_constant(kEulerianGroup, "axis_z").back());
+  }
+  std::uint64_t next_step_after(std::uint64_t s) const override { return window_.next_after(s); }
+  bool due_at(std::uint64_t s) const override { return window_.at(s); }
+
+  void observe(std::uint64_t step, const Simulation& sim) override {
+    frame_of(sim.grains(), sim.coordination(), single_, static_cast<double>(step) * dt_, frame_);
+    if (!points_) points_.emplace(hopper_, settings_, axis_top(frame_, hopper_, settings_));
+    if (!writer_.has_series(kEulerianGroup)) writer_.create_series(layout());
+    load_frame(sampler_, frame_, *points_, settings_, fields_);
+#pragma omp parallel
+    sample_points(sampler_, *points_, fields_);
+    sample_axis_solid_fraction(sampler_, *points_, settings_.axis_spacing, fields_);
+    std::vector<const float*> rows{&fields_.surface};
+    for (const auto& a : fields_.axis) rows.push_back(a.data());
+    for (const auto& p : fields_.plane) rows.push_back(p.data());
+    writer_.append_series(kEulerianGroup, fields_.time, rows);
+  }
+
+ private:
+  // Field order: surface, the axis quantities, the half-plane quantities (as observe's rows).
+  SeriesLayout layout() const {
+    const EulerianPoints& p = *points_;
+    SeriesLayout l;
+    l.group = kEulerianGroup;
+    l.attributes = sampling_settings_record(settings_);
+    l.attributes["grid_spacing_used"] = settings_text(p.grid.spacing);
+    l.attributes["precision"] = "float32";
+    l.attributes["version"] = version();
+    l.constants["axis_z"] = p.axis_z;
+    l.constants["grid/r"] = p.grid.r;
+    l.constants["grid/z"] = p.grid.z;
+    l.constants["grid/ir"] = std::vector<double>(p.grid.ir.begin(), p.grid.ir.end());
+    l.constants["grid/iz"] = std::vector<double>(p.grid.iz.begin(), p.grid.iz.end());
+    l.constants["grid/theta"] = p.grid.theta;
+    l.fields.push_back({"surface", {}});
+    for (int q = 0; q < kAxisQuantities; ++q) l.fields.push_back({std::string("axis/") + kAxisNames[q], {p.n_z()}});
+    for (int q = 0; q < kPlaneQuantities; ++q)
+      l.fields.push_back({std::string("halfplane/") + kPlaneNames[q], {p.n_planes(), p.n_points()}});
+    return l;
+  }
+
+  RunFileWriter& writer_;
+  WindowSchedule window_;
+  double dt_;
+  bool single_;
+  HopperGeometry hopper_;
+  AnalysisSettings settings_;
+  EulerianSampler sampler_;
+  std::optional<EulerianPoints> points_;
+  Frame frame_;
+  FrameFields fields_;
+};
+
+}  // namespace
+
+AnalysisSettings in_situ_settings() { return AnalysisSettings{}; }
+
+std::unique_ptr<DischargeObserver> make_in_situ_sampler(const ObserverContext& ctx) {
+  if (ctx.config.str("output.eulerian") != "on") return nullptr;
+  return std::make_unique<InSituSampler>(ctx);
+}
+
+}  // namespace hf::analysis
