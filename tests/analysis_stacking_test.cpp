@@ -60,6 +60,32 @@ TEST(AnalysisStacking, PhaseLagOfShiftedWaveforms) {
   EXPECT_NEAR(phase_lag_fraction(b, a), -0.23, 1e-12);
 }
 
+TEST(AnalysisStacking, LagIsWrappedIntoMinusHalfToHalfWithAntiPhaseAtPlusHalf) {
+  EXPECT_DOUBLE_EQ(wrap_lag_fraction(0.5), 0.5);
+  EXPECT_DOUBLE_EQ(wrap_lag_fraction(-0.5), 0.5);
+  EXPECT_NEAR(wrap_lag_fraction(-0.5 - 1e-12), 0.5, 1e-11);
+  EXPECT_DOUBLE_EQ(wrap_lag_fraction(-0.5 + 1e-12), 0.5);  // round-off of an anti-phase pair: +1/2
+  EXPECT_NEAR(wrap_lag_fraction(0.7), -0.3, 1e-15);
+  EXPECT_NEAR(wrap_lag_fraction(1.2), 0.2, 1e-15);
+  EXPECT_DOUBLE_EQ(wrap_lag_fraction(-0.2), -0.2);
+  EXPECT_DOUBLE_EQ(wrap_lag_fraction(-0.4999), -0.4999);
+  // Anti-phase waveforms: +1/2 whichever is taken first, never -1/2.
+  std::vector<double> a(64), b(64);
+  for (int j = 0; j < 64; ++j) {
+    a[j] = std::sin(2 * kPi * j / 64.0 + 0.1);
+    b[j] = -a[j];
+  }
+  EXPECT_NEAR(phase_lag_fraction(a, b), 0.5, 1e-12);
+  EXPECT_NEAR(phase_lag_fraction(b, a), 0.5, 1e-12);
+  EXPECT_EQ(lag_text(phase_lag_fraction(a, b), "velocity", "coordination"), "velocity lags coordination by 0.50 T");
+}
+
+TEST(AnalysisStacking, LagTextSaysLagsForPositiveAndLeadsForNegative) {
+  EXPECT_EQ(lag_text(0.2, "velocity", "coordination"), "velocity lags coordination by 0.20 T");
+  EXPECT_EQ(lag_text(-0.2, "velocity", "coordination"), "velocity leads coordination by 0.20 T");
+  EXPECT_EQ(lag_text(NAN, "velocity", "coordination"), "no lag: no period to stack over");
+}
+
 TEST(AnalysisStacking, ArrivalOfExtremaOfCosine) {
   // cos(2 pi (phi - 0.3)) peaks at 0.3 T and is lowest at 0.8 T; 0.3 T lies between bins.
   const double T = 0.1;

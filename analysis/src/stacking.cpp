@@ -1,6 +1,8 @@
 #include "stacking.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 
@@ -104,7 +106,20 @@ double arrival_of_minimum(const std::vector<double>& waveform, double period) {
 
 double phase_lag_fraction(const std::vector<double>& a, const std::vector<double>& b) {
   const double d = (first_harmonic_phase(b) - first_harmonic_phase(a)) / (2 * std::numbers::pi);
-  return wrap_centered(d, 1.0);
+  return wrap_lag_fraction(d);
+}
+
+double wrap_lag_fraction(double x) {
+  constexpr double kRoundOff = 1e-9;
+  const double y = x - std::ceil(x - 0.5 - kRoundOff);  // in (-1/2 + 1e-9, 1/2 + 1e-9]
+  return std::min(y, 0.5);
+}
+
+std::string lag_text(double fraction, const std::string& later, const std::string& earlier) {
+  if (!std::isfinite(fraction)) return "no lag: no period to stack over";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", std::abs(fraction));
+  return later + (fraction >= 0 ? " lags " : " leads ") + earlier + " by " + b + " T";
 }
 
 }  // namespace hf::analysis

@@ -1,4 +1,5 @@
 #pragma once
+#include <string>
 #include <vector>
 
 #include "time_series.hpp"
@@ -28,8 +29,17 @@ double first_harmonic_amplitude(const std::vector<double>& waveform);
 double arrival_of_maximum(const std::vector<double>& waveform, double period);
 double arrival_of_minimum(const std::vector<double>& waveform, double period);
 
-// How much later b's first harmonic is than a's, as a fraction of the period, in [-1/2, 1/2):
-// positive when b lags a.
+// How much later b's first harmonic is than a's, as a fraction of the period, in (-1/2, 1/2]:
+// positive when b lags a; anti-phase gives +1/2.
 double phase_lag_fraction(const std::vector<double>& a, const std::vector<double>& b);
+
+// Wraps a fraction of the period into (-1/2, 1/2]. Within 1e-9 of -1/2 it gives +1/2: an anti-phase
+// pair's phase difference comes out of atan2 as 1/2 give or take round-off, and must not read
+// "leads by 0.50 T" one time and "lags by 0.50 T" the next.
+double wrap_lag_fraction(double x);
+
+// "<later> lags <earlier> by 0.20 T" for a fraction >= 0, "<later> leads <earlier> by 0.20 T" for one
+// < 0 (never a negative "lags by"); NaN: "no lag: no period to stack over".
+std::string lag_text(double fraction, const std::string& later, const std::string& earlier);
 
 }  // namespace hf::analysis

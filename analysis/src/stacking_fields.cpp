@@ -50,7 +50,9 @@ void measure_stacking(const EulerianSeries& s, const HopperGeometry& hopper, con
         (q == kAxisSpeed || q == kAxisVz) ? "D/time" : "1";
   }
   // Positive when velocity lags coordination (the first harmonic of speed peaks later in the cycle).
-  out.summary["lag_velocity_coordination"] = phase_lag_fraction(probe_wave[kAxisCoordination], probe_wave[kAxisSpeed]);
+  const double lag = phase_lag_fraction(probe_wave[kAxisCoordination], probe_wave[kAxisSpeed]);
+  out.summary["lag_velocity_coordination"] = lag;
+  out.summary_text["lag_velocity_coordination_text"] = lag_text(lag, "velocity", "coordination");
   out.summary["arrival_max_velocity_probe"] = arrival_of_maximum(probe_wave[kAxisSpeed], T);
   out.summary["arrival_max_coordination_probe"] = arrival_of_maximum(probe_wave[kAxisCoordination], T);
 
