@@ -31,7 +31,6 @@ AnalysisSettings fast_settings() {
   s.axis_spacing = 0.05;
   s.grid_points = 120;
   s.probe_z = 8;
-  s.max_lag = 0.3;
   // The solid fraction is not under test here (static lattice): a small kernel keeps the test fast.
   s.sampler.sf_cutoff = 3;
   s.sampler.sf_sigma = 1;
@@ -46,7 +45,9 @@ AnalysisSettings fast_settings() {
 TEST(AnalysisPeriodicFlow, TravellingWaveGivesPeriodLagWaveSpeedAndNormalisedDiagrams) {
   const std::string path = (fs::temp_directory_path() / ("hf_periodic_" + std::to_string(getpid()) + ".h5")).string();
   write_periodic_run(path, periodic_spec());
-  const AnalysisResult result = analyze_run(path, fast_settings());
+  AnalysisSettings settings = fast_settings();
+  settings.max_lag = 0.3;  // narrower than half the window (0.52): --max-lag narrows the search
+  const AnalysisResult result = analyze_run(path, settings);
   fs::remove(path);
   const AnalysisResult* result_ = &result;
   {
@@ -114,6 +115,43 @@ TEST(AnalysisPeriodicFlow, TravellingWaveGivesPeriodLagWaveSpeedAndNormalisedDia
   }
 }
 
+TEST(AnalysisPeriodicFlow, DefaultAnalysisFindsAPeriodLongerThanHalfATimeUnit) {
+  // T = 0.7 in a window of 2 time units (1001 frames): the longest lag is half the window, 1.0, without
+  // any option (the earlier default, 0.5, ruled this period out). Only the sampling is coarser.
+  const std::string path = (fs::temp_directory_path() / ("hf_long_period_" + std::to_string(getpid()) + ".h5")).string();
+  SyntheticRunSpec spec;
+  spec.hopper = {6, 60, 12};
+  spec.frames = 1001;
+  spec.flow.period = 0.7;
+  spec.flow.wave_speed = -300;
+  spec.flow.lag = -0.2;  // velocity leads coordination by 0.2 T
+  write_periodic_run(path, spec);
+  const AnalysisSettings s = fast_settings();
+  const AnalysisResult r = analyze_run(path, s);
+  fs::remove(path);
+  EXPECT_NEAR(r.scalar("max_lag"), 1.0, 1e-12);
+  EXPECT_NEAR(r.scalar("autocorrelation_pairs"), 501, 0);
+  for (const char* q : {"velocity", "coordination"}) {
+    SCOPED_TRACE(q);
+    EXPECT_EQ(r.summary_text.at(std::string("period_") + q + "_status"), "periodic");
+    EXPECT_NEAR(r.scalar(std::string("period_") + q), 0.7, 0.01 * 0.7);
+    EXPECT_EQ(r.scalar(std::string("peak_lag_") + q), r.scalar(std::string("period_") + q));
+    EXPECT_GT(r.scalar(std::string("max_autocorrelation_") + q), r.scalar(std::string("band_") + q));
+  }
+  // The band beside A: at the probe's period, the profile's value at the probe is the summary's.
+  const auto probe = static_cast<std::size_t>(std::lround(r.scalar("probe_z") / s.axis_spacing));
+  EXPECT_NEAR(r.get("/autocorrelation/speed/at_period_band")[probe], r.scalar("band_velocity"), 1e-12);
+  EXPECT_EQ(r.get("/autocorrelation/speed/band_at_probe").size(), r.get("/autocorrelation/lag").size());
+  EXPECT_LE(r.scalar("onset_z_velocity"), r.scalar("probe_z"));
+  // 2.0 / 0.7 = 2.86 periods in the window: 2 stacked of the 10 asked, said so.
+  EXPECT_NEAR(r.scalar("periods_in_window"), 2.0 / r.scalar("period_velocity"), 1e-9);
+  EXPECT_EQ(r.scalar("stack_periods"), 2);
+  EXPECT_EQ(r.scalar("stack_periods_requested"), 10);
+  EXPECT_NE(r.summary_text.at("stack_periods_note").find("stacked 2 of the 10 asked"), std::string::npos);
+  EXPECT_NEAR(r.scalar("lag_velocity_coordination"), -0.2, 0.02);
+  EXPECT_EQ(r.summary_text.at("lag_velocity_coordination_text"), "velocity leads coordination by 0.20 T");
+}
+
 TEST(AnalysisLinearField, HalfPlaneVelocityOfALinearFieldIsExact) {
   // A static lattice whose grains move with v = (0.1 x, 0.1 y, -1 - 0.05 z) written in float64: MLS
   // returns it at every half-plane point with a full support, so v_z = -1 - 0.05 z and v_r = 0.1 r.
@@ -136,7 +174,6 @@ TEST(AnalysisLinearField, HalfPlaneVelocityOfALinearFieldIsExact) {
   AnalysisSettings s;
   s.axis_spacing = 0.25;
   s.probe_z = 10;
-  s.max_lag = 0.004;
   s.grid_points = 150;
   const AnalysisResult r = analyze_run(path, s);
   fs::remove(path);

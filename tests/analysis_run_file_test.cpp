@@ -102,12 +102,15 @@ TEST(AnalysisCommand, WritesOutputsRefusesToOverwriteAndCopiesProvenance) {
   SyntheticRunSpec spec;
   spec.frames = 60;
   write_periodic_run((d / "run.h5").string(), spec);
-  const std::string base = std::string(HOPPERFLOW_BINARY) + " analyze " + (d / "run.h5").string() + " --quiet --probe-z 8 --max-lag 0.05 --axis-spacing 0.1 --grid-points 60 --sf-cutoff 3 --sf-sigma 1 --threads 1";
+  const std::string base = std::string(HOPPERFLOW_BINARY) + " analyze " + (d / "run.h5").string() + " --quiet --probe-z 8 --axis-spacing 0.1 --grid-points 60 --sf-cutoff 3 --sf-sigma 1 --threads 1";
   ASSERT_EQ(std::system((base + " 2>/dev/null").c_str()), 0);
   ASSERT_TRUE(fs::exists(d / "analysis.h5"));
   ASSERT_TRUE(fs::exists(d / "summary.json"));
   const std::string json = read_text_file(d / "summary.json");
   for (const char* key : {"probe_z", "period_velocity", "period_coordination", "max_autocorrelation_velocity",
+                          "period_velocity_status", "peak_lag_velocity", "band_velocity", "max_lag",
+                          "periods_in_window", "stack_periods_requested", "stack_periods_note",
+                          "lag_velocity_coordination_text",
                           "velocity_mean", "velocity_std", "velocity_cov", "coordination_mean", "coordination_std",
                           "coordination_cov", "lag_velocity_coordination", "discharge_rate", "discharge_r2",
                           "coordination_body_mean", "solid_fraction_body_mean", "onset_z_velocity",
@@ -125,6 +128,15 @@ TEST(AnalysisCommand, WritesOutputsRefusesToOverwriteAndCopiesProvenance) {
   EXPECT_EQ(fs::file_size(d / "summary.json"), 5u);
   EXPECT_EQ(std::system((base + " --force 2>/dev/null").c_str()), 0);
   EXPECT_GT(fs::file_size(d / "summary.json"), 100u);
+  // A longest lag beyond half the window (60 frames: 29 intervals of 0.002, 0.058) is refused, naming
+  // the option, the value and the accepted range, and writes nothing.
+  EXPECT_NE(std::system((base + " --max-lag 0.07 --out " + (d / "y.h5").string() + " --summary " + (d / "y.json").string() +
+                         " 2> " + (d / "stderr.txt").string()).c_str()),
+            0);
+  const std::string refused = read_text_file(d / "stderr.txt");
+  for (const char* part : {"--max-lag = 0.07", "accepted range [0.002, 0.058] time units"})
+    EXPECT_NE(refused.find(part), std::string::npos) << refused;
+  EXPECT_FALSE(fs::exists(d / "y.h5") || fs::exists(d / "y.json"));
   // A window with no frames is refused, naming the window, and writes nothing.
   EXPECT_NE(std::system((base + " --window-start 50 --window-end 60 --out " + (d / "x.h5").string() + " 2>/dev/null").c_str()), 0);
   EXPECT_FALSE(fs::exists(d / "x.h5"));
@@ -135,6 +147,7 @@ TEST(AnalysisCommand, HelpListsOptionsWithDefaults) {
   const fs::path out = temp_dir() / "help.txt";
   ASSERT_EQ(std::system((std::string(HOPPERFLOW_BINARY) + " analyze --help > " + out.string()).c_str()), 0);
   const std::string help = read_text_file(out);
+  EXPECT_NE(help.find("default: half the window"), std::string::npos);
   for (const char* opt : {"--probe-z arg (=40)", "--mls-radius arg (=5)", "--sf-cutoff arg (=8)", "--force",
                           "--probe-below-surface", "--window-start", "--axis-spacing arg (=0.01)", "--half-planes arg (=8)"})
     EXPECT_NE(help.find(opt), std::string::npos) << opt;

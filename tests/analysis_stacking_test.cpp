@@ -1,4 +1,5 @@
-// Stacking, autocorrelation and phase tools on signals with closed-form answers.
+// Stacking, phase and time-series tools on signals with closed-form answers (the autocorrelation and
+// the period: analysis_period_detection_test).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -94,23 +95,6 @@ TEST(AnalysisStacking, ArrivalOfExtremaOfCosine) {
   // A parabola through three samples of a cosine 1/50 of a period apart locates its top within 1e-4 T.
   EXPECT_NEAR(arrival_of_maximum(w, T), 0.3037 * T, 1e-4 * T);
   EXPECT_NEAR(arrival_of_minimum(w, T), 0.8037 * T, 1e-4 * T);
-}
-
-TEST(AnalysisAutocorrelation, SinusoidPeaksAtItsPeriodNotAtMultiples) {
-  const double dt = 0.002, T = 0.0937;
-  const auto s = sinusoid(1000, dt, T, 3, 1, 0.4);
-  const auto a = autocorrelation({s.data(), s.size(), 1}, 250);
-  EXPECT_NEAR(a[0], 1.0, 1e-12);
-  const Peak p = dominant_peak(a);
-  EXPECT_NEAR(p.lag * dt, T, 0.01 * T);
-  EXPECT_GT(p.value, 0.95);
-}
-
-TEST(AnalysisAutocorrelation, NoPeriodInAMonotoneSignal) {
-  std::vector<double> s(400);
-  for (std::size_t k = 0; k < s.size(); ++k) s[k] = 0.01 * k;
-  const auto a = autocorrelation({s.data(), s.size(), 1}, 100);
-  EXPECT_TRUE(std::isnan(dominant_peak(a).lag));
 }
 
 TEST(AnalysisTimeSeries, NormalisedHasZeroMeanUnitVarianceAndSkipsMissing) {

@@ -21,8 +21,9 @@ struct AnalysisSettings {
   double probe_z = 40;                // probe height on the axis (D)
   double probe_below_surface = kUnset;// if set: probe this far below the mean free surface (D)
   double probe_r = kUnset;            // radius of the off-axis stacking point (D); unset: r_wall(probe_z)/2
-  double max_lag = 0.5;               // longest autocorrelation lag (time units)
-  double periodic_threshold = 0.5;    // A(T, z) at or above: periodic; also the stacking-coherence threshold
+  double max_lag = kUnset;            // longest autocorrelation lag (time units); unset: half the window
+  double periodic_threshold = 0.5;    // A(T, z) at or above (and above its noise band): periodic; also
+                                      // the stacking-coherence threshold
   int stack_periods = 10;             // periods stacked
   int stack_bins = 0;                 // phase bins per period; 0: T/dt rounded (at least 16)
   double discharge_fit_start = 1.0;   // discharge fit from this time (time units after the opening)

@@ -75,7 +75,7 @@ int hf::app::analyze_main(int argc, char** argv) {
   AnalysisSettings s;
   std::string run_path, out_path, summary_path;
   bool force = false, quiet = false;
-  double window_start = NAN, window_end = NAN, probe_below = NAN, probe_r = NAN, fit_end = NAN;
+  double window_start = NAN, window_end = NAN, probe_below = NAN, probe_r = NAN, fit_end = NAN, max_lag = NAN;
 
   po::options_description opts(
       "usage: hopperflow analyze RUN.h5 [options]\n\n"
@@ -105,9 +105,11 @@ int hf::app::analyze_main(int argc, char** argv) {
     ("grid-spacing", po::value(&s.grid_spacing)->default_value(s.grid_spacing), "half-plane grid spacing (D); 0: chosen for --grid-points")
     ("grid-points", po::value(&s.grid_points)->default_value(s.grid_points), "wanted points per half-plane when --grid-spacing is 0")
     ("axis-spacing", po::value(&s.axis_spacing)->default_value(s.axis_spacing), "axis sampling interval (D)")
-    ("max-lag", po::value(&s.max_lag)->default_value(s.max_lag), "longest autocorrelation lag (time units)")
+    ("max-lag", po::value(&max_lag), "longest autocorrelation lag (time units; default: half the window, "
+       "the most it may be: only narrows the search)")
     ("periodic-threshold", po::value(&s.periodic_threshold)->default_value(s.periodic_threshold),
-       "A(T, z) at or above this: the height is periodic (onset heights); also the stacking-coherence threshold")
+       "A(T, z) at or above this and above its 95% noise band: periodic (status, onset heights); also the "
+       "stacking-coherence threshold")
     ("stack-periods", po::value(&s.stack_periods)->default_value(s.stack_periods), "periods stacked")
     ("stack-bins", po::value(&s.stack_bins)->default_value(s.stack_bins), "phase bins per stacked period; 0: T/dt")
     ("discharge-fit-start", po::value(&s.discharge_fit_start)->default_value(s.discharge_fit_start),
@@ -148,6 +150,7 @@ int hf::app::analyze_main(int argc, char** argv) {
   s.probe_below_surface = probe_below;
   s.probe_r = probe_r;
   s.discharge_fit_end = fit_end;
+  s.max_lag = max_lag;
 
   const fs::path run(run_path);
   const fs::path out = out_path.empty() ? run.parent_path() / "analysis.h5" : fs::path(out_path);

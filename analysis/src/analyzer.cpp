@@ -33,7 +33,7 @@ void validate(const AnalysisSettings& s) {
   require(s.grid_spacing >= 0, "--grid-spacing", s.grid_spacing, "[0, inf) D (0: automatic)");
   require(s.grid_points >= 4, "--grid-points", s.grid_points, "[4, inf)");
   require(s.axis_spacing > 0, "--axis-spacing", s.axis_spacing, "(0, inf) D");
-  require(s.max_lag > 0, "--max-lag", s.max_lag, "(0, inf) time units");
+  require(!std::isfinite(s.max_lag) || s.max_lag > 0, "--max-lag", s.max_lag, "(0, half the window] time units");
   require(s.periodic_threshold > -1 && s.periodic_threshold < 1, "--periodic-threshold", s.periodic_threshold, "(-1, 1)");
   require(s.stack_periods >= 1, "--stack-periods", s.stack_periods, "[1, inf)");
   require(s.stack_bins >= 0, "--stack-bins", s.stack_bins, "[0, inf) (0: automatic)");
@@ -92,6 +92,10 @@ AnalysisResult analyze_run(const std::string& run_path, const AnalysisSettings& 
     throw std::invalid_argument("window [" + text(ws) + ", " + text(we) + "] holds " + std::to_string(frames.size()) +
                                 " frames (at least 4 needed); the run's " + range);
   }
+
+  std::vector<double> times;
+  for (std::size_t f : frames) times.push_back(run.frames()[f].time);
+  longest_lag(settings.max_lag, times);  // a bad --max-lag is refused before the long pass, not after it
 
   AnalysisResult out;
   out.run_path = run_path;

@@ -2,6 +2,7 @@
 #include <limits>
 
 #include "measurements.hpp"
+#include "period_detection.hpp"
 #include "stacking.hpp"
 #include "time_series.hpp"
 
@@ -124,12 +125,9 @@ void measure_propagation(const EulerianSeries& s, const AnalysisSettings& settin
   std::vector<SignalView> cols;
   for (std::size_t k = 0; k < n_z; ++k) cols.push_back({s.axis[kAxisSpeed].data() + k, n_t, n_z});
   const LineResult v = stack_line(cols, st, probe.probe_index);
-  const auto& a_t = out.get("/autocorrelation/speed/at_period");
-  std::size_t lo = probe.probe_index, hi = probe.probe_index;
-  if (a_t[probe.probe_index] >= thr) {
-    while (lo > 0 && a_t[lo - 1] >= thr) --lo;
-    while (hi + 1 < n_z && a_t[hi + 1] >= thr) ++hi;
-  }
+  const HeightRun run = periodic_run(out.get("/autocorrelation/speed/at_period"),
+                                     out.get("/autocorrelation/speed/at_period_band"), probe.probe_index, thr);
+  const std::size_t lo = run.lo, hi = run.hi;
   out.put("/propagation/vertical/z", s.axis_z, {n_z}, "D", "heights of the vertical line (the axis)");
   out.put("/propagation/vertical/stacked_speed", v.stacked, {static_cast<hsize_t>(bins), n_z}, "D/time",
           "stacked speed along the axis [bin][z]");

@@ -1,5 +1,7 @@
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
 
 #include "core/log.hpp"
 #include "measurements.hpp"
@@ -22,6 +24,17 @@ double waveform_std(const std::vector<double>& w) {
   const double m = sum / n;
   return std::sqrt(std::max(0.0, sum2 / n - m * m));
 }
+std::string stack_note(double period, double window, int stacked, int asked) {
+  if (!std::isfinite(period)) return "no period at the probe: nothing stacked";
+  char b[256];
+  if (stacked < asked)
+    std::snprintf(b, sizeof b, "the window of %.4g time units holds %.3g periods of T = %.4g: stacked %d of the %d asked",
+                  window, window / period, period, stacked, asked);
+  else
+    std::snprintf(b, sizeof b, "stacked %d periods of T = %.4g, as asked (the window of %.4g time units holds %.3g)", stacked,
+                  period, window, window / period);
+  return b;
+}
 }  // namespace
 
 void measure_stacking(const EulerianSeries& s, const HopperGeometry& hopper, const AnalysisSettings& settings,
@@ -33,7 +46,14 @@ void measure_stacking(const EulerianSeries& s, const HopperGeometry& hopper, con
   if (!std::isfinite(T)) log_warning("analysis: no period found at the probe; stacked fields are NaN");
   out.summary["stack_period"] = T;
   out.summary["stack_periods"] = probe.stack_periods;
+  out.summary["stack_periods_requested"] = settings.stack_periods;
+  out.summary["periods_in_window"] = probe.window_length / T;
   out.summary["stack_bins"] = bins;
+  const std::string note = stack_note(T, probe.window_length, probe.stack_periods, settings.stack_periods);
+  out.summary_text["stack_periods_note"] = note;
+  // A long period leaves fewer periods in the window than asked: they are stacked all the same (a
+  // waveform from 2 periods is noisier, not wrong), and the user is told.
+  if (std::isfinite(T) && probe.stack_periods < settings.stack_periods) log_warning("analysis: " + note);
 
   std::vector<double> phase(bins);
   for (int j = 0; j < bins; ++j) phase[j] = std::isfinite(T) ? j * T / bins : kNaN;

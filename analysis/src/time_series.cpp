@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace hf::analysis {
 namespace {
@@ -35,46 +37,34 @@ std::vector<double> normalised(SignalView s) {
   return out;
 }
 
-std::vector<double> autocorrelation(SignalView s, std::size_t max_lag) {
-  const std::vector<double> q = normalised(s);
-  std::vector<double> a(max_lag + 1, kNaN);
-  const std::size_t n = q.size();
-  for (std::size_t l = 0; l <= max_lag && l < n; ++l) {
-    double sum = 0;
-    std::size_t pairs = 0;
-    for (std::size_t t = 0; t + l < n; ++t) {
-      const double p = q[t] * q[t + l];
-      if (std::isfinite(p)) {
-        sum += p;
-        ++pairs;
-      }
+Autocorrelation autocorrelation(SignalView s, std::size_t longest_lag) {
+  if (longest_lag < 1 || longest_lag >= s.n)
+    throw std::invalid_argument("autocorrelation: longest lag " + std::to_string(longest_lag) + " samples: accepted range [1, " +
+                                std::to_string(s.n > 0 ? s.n - 1 : 0) + "] for a signal of " + std::to_string(s.n) + " samples");
+  const std::size_t L = longest_lag, P = s.n - L;
+  // Missing samples (and a signal without variance) become 0 with a presence mask of 0: the sums then
+  // run without branches, and the mask's own products count the pairs.
+  std::vector<double> q = normalised(s), present(s.n);
+  bool complete = true;
+  for (std::size_t k = 0; k < s.n; ++k) {
+    present[k] = std::isfinite(q[k]) ? 1.0 : 0.0;
+    if (present[k] == 0.0) {
+      q[k] = 0;
+      complete = false;
     }
-    if (pairs > 0) a[l] = sum / pairs;
+  }
+  Autocorrelation a{std::vector<double>(L + 1, kNaN), std::vector<std::size_t>(L + 1, P)};
+  for (std::size_t l = 0; l <= L; ++l) {
+    double sum = 0;
+    for (std::size_t t = 0; t < P; ++t) sum += q[t] * q[t + l];
+    if (!complete) {
+      double count = 0;
+      for (std::size_t t = 0; t < P; ++t) count += present[t] * present[t + l];
+      a.pairs[l] = static_cast<std::size_t>(count);
+    }
+    if (a.pairs[l] > 0) a.value[l] = sum / static_cast<double>(a.pairs[l]);
   }
   return a;
-}
-
-Peak dominant_peak(const std::vector<double>& a) {
-  const std::size_t n = a.size();
-  std::size_t l = 1;
-  while (l + 1 < n && std::isfinite(a[l]) && std::isfinite(a[l + 1]) && a[l + 1] <= a[l]) ++l;  // zero-lag decay
-  std::vector<Peak> peaks;
-  double highest = -std::numeric_limits<double>::infinity();
-  for (; l + 1 < n; ++l) {
-    if (!(std::isfinite(a[l - 1]) && std::isfinite(a[l]) && std::isfinite(a[l + 1]))) continue;
-    if (!(a[l] > a[l - 1] && a[l] >= a[l + 1])) continue;
-    const double denom = a[l - 1] - 2 * a[l] + a[l + 1];
-    const double shift = denom < 0 ? 0.5 * (a[l - 1] - a[l + 1]) / denom : 0.0;
-    const double value = a[l] - 0.25 * (a[l - 1] - a[l + 1]) * shift;
-    peaks.push_back({static_cast<double>(l) + shift, value});
-    highest = std::max(highest, value);
-  }
-  // A periodic signal peaks again at every multiple of its period, all about as high: the period is
-  // the first peak that reaches kPeakFraction of the highest one.
-  constexpr double kPeakFraction = 0.8;
-  for (const Peak& p : peaks)
-    if (p.value >= kPeakFraction * highest) return p;
-  return {kNaN, kNaN};
 }
 
 double value_at(const std::vector<double>& a, double lag) {

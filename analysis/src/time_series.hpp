@@ -21,18 +21,19 @@ MeanStd mean_std(SignalView s);
 // (q - mean) / std, NaN where q is missing or the signal has no variance (std <= 1e-10 |mean|).
 std::vector<double> normalised(SignalView s);
 
-// A(l) = sum_t q~(t) q~(t + l) / (number of pairs with both samples present), l = 0..max_lag, with q~
-// normalised over the whole signal: A(0) = 1, a periodic signal of period T peaks again at l = T/dt.
-std::vector<double> autocorrelation(SignalView s, std::size_t max_lag);
-
-struct Peak {
-  double lag;    // in samples, refined by a parabola through the three samples around the maximum
-  double value;  // the parabola's maximum
+// The autocorrelation with the same number of pairs at every lag: with L the longest lag and
+// P = n - L, A(l) = (1/P'_l) sum_{t=0}^{P-1} q(t) q(t + l) for l = 0..L, over the pairs where both
+// samples are present (P'_l of them), q normalised (zero mean, unit std) over the whole signal.
+// Every lag averages the same stretch of start times, so A(l) at a long lag is not the mean of fewer,
+// later pairs than A at a short one (as sum / (n - l) would be), and its noise does not grow with l.
+// A(0) is the mean square of q over the first P samples: near 1, not exactly 1.
+struct Autocorrelation {
+  std::vector<double> value;       // A(l), l = 0..L; NaN where no pair is present
+  std::vector<std::size_t> pairs;  // P'_l
+  std::size_t longest_lag() const { return value.empty() ? 0 : value.size() - 1; }
 };
-// The dominant non-zero-lag peak: among the local maxima after the first local minimum of A (the
-// decay of the zero-lag peak), the first one at least 0.8 times as high as the highest (so that
-// multiples of the period, as high as the period's own peak, are not taken). NaN lag when none.
-Peak dominant_peak(const std::vector<double>& a);
+// Throws std::invalid_argument unless 1 <= longest_lag < s.n.
+Autocorrelation autocorrelation(SignalView s, std::size_t longest_lag);
 
 // Linear interpolation of A at a fractional lag (NaN outside).
 double value_at(const std::vector<double>& a, double lag);
@@ -44,7 +45,7 @@ struct LinearFit {
 };
 LinearFit linear_fit(const std::vector<double>& x, const std::vector<double>& y);
 
-// Wraps x into [-period/2, period/2).
+// Wraps x into [-period/2, period/2) (arrival-time differences; see wrap_lag_fraction for the lag).
 double wrap_centered(double x, double period);
 
 }  // namespace hf::analysis
