@@ -103,7 +103,9 @@ TEST(AnalysisCommand, WritesOutputsRefusesToOverwriteAndCopiesProvenance) {
   spec.frames = 60;
   write_periodic_run((d / "run.h5").string(), spec);
   const std::string base = std::string(HOPPERFLOW_BINARY) + " analyze " + (d / "run.h5").string() + " --quiet --probe-z 8 --axis-spacing 0.1 --grid-points 60 --sf-cutoff 3 --sf-sigma 1 --threads 1";
-  ASSERT_EQ(std::system((base + " 2>/dev/null").c_str()), 0);
+  // --quiet silences the progress only: the findings table still goes to stdout.
+  ASSERT_EQ(std::system((base + " > " + (d / "stdout.txt").string() + " 2>/dev/null").c_str()), 0);
+  EXPECT_NE(read_text_file(d / "stdout.txt").find("findings at the probe z = 8 D"), std::string::npos);
   ASSERT_TRUE(fs::exists(d / "analysis.h5"));
   ASSERT_TRUE(fs::exists(d / "summary.json"));
   const std::string json = read_text_file(d / "summary.json");

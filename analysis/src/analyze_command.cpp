@@ -12,6 +12,7 @@
 
 #include "analysis_output.hpp"
 #include "analyzer.hpp"
+#include "findings_table.hpp"
 #include "app/commands.hpp"
 #include "hdf5_util.hpp"
 
@@ -120,7 +121,7 @@ int hf::app::analyze_main(int argc, char** argv) {
     ("body-margin", po::value(&s.body_margin)->default_value(s.body_margin),
        "hopper body for the body means: this far (D) from wall, outlet and free surface")
     ("threads", po::value(&s.threads)->default_value(s.threads), "OpenMP threads (0: OpenMP default)")
-    ("quiet,q", po::bool_switch(&quiet), "no progress on stderr");
+    ("quiet,q", po::bool_switch(&quiet), "no progress on stderr (the findings still go to stdout)");
   // clang-format on
   po::options_description hidden;
   hidden.add_options()("run", po::value(&run_path));
@@ -184,9 +185,10 @@ int hf::app::analyze_main(int argc, char** argv) {
     write_atomically(summary, [&](const std::string& p) { hf::analysis::write_summary_json(result, p); });
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!quiet)
-      std::fprintf(stderr, "analyze: %s and %s written in %s (period of velocity at z = %.2f D: %.5g)\n",
-                   out.string().c_str(), summary.string().c_str(), duration_text(secs).c_str(),
-                   result.scalar("probe_z"), result.scalar("period_velocity"));
+      std::fprintf(stderr, "analyze: %s and %s written in %s\n", out.string().c_str(), summary.string().c_str(),
+                   duration_text(secs).c_str());
+    // The findings are the command's result, not progress: on stdout, with or without --quiet.
+    std::cout << hf::analysis::findings_table(result) << std::flush;
   } catch (const std::invalid_argument& e) {
     std::cerr << "\nhopperflow analyze: " << e.what() << '\n';
     return 2;
