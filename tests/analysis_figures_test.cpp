@@ -7,6 +7,7 @@
 
 #include "analysis_output.hpp"
 #include "analyzer.hpp"
+#include "read_text_file.hpp"
 #include "synthetic_run.hpp"
 
 using namespace hf::analysis;
@@ -56,6 +57,24 @@ TEST(AnalysisFigures, MakeFiguresAndSweepFiguresWriteEveryPlot) {
     const fs::path p = d / "figs" / (std::string(name) + ".png");
     EXPECT_TRUE(fs::exists(p) && fs::file_size(p) > 1000) << p;
   }
+  // No period at the probe (lags up to 0.02, shorter than T = 0.05): every figure that needs none is
+  // still drawn, the four that need one are not, and the script says so.
+  s.max_lag = 0.02;
+  const AnalysisResult none = analyze_run((d / "run.h5").string(), s);
+  ASSERT_EQ(none.summary_text.at("period_velocity_status"), "none");
+  write_analysis_h5(none, (d / "none.h5").string());
+  ASSERT_EQ(std::system(("/usr/bin/python3 " + plots + "make_figures.py " + (d / "none.h5").string() + " --out " +
+                         (d / "figs_none").string() + " --formats png > /dev/null 2> " + (d / "none.txt").string()).c_str()),
+            0);
+  for (const char* name : {"discharge", "mean_maps", "std_maps", "spacetime_raw", "spacetime_normalised",
+                           "autocorrelation_maps", "autocorrelation_profiles", "stacking", "cov_profiles"}) {
+    const fs::path p = d / "figs_none" / (std::string(name) + ".png");
+    EXPECT_TRUE(fs::exists(p) && fs::file_size(p) > 1000) << p;
+  }
+  for (const char* name : {"cycle_speed", "cycle_coordination", "stacked_lines", "arrival_maps"})
+    EXPECT_FALSE(fs::exists(d / "figs_none" / (std::string(name) + ".png"))) << name;
+  EXPECT_NE(read_text_file(d / "none.txt").find("no period found at the probe"), std::string::npos);
+
   ASSERT_EQ(std::system(("/usr/bin/python3 " + plots + "sweep_figures.py " + (d / "summary.json").string() + " " +
                          (d / "b" / "summary.json").string() + " --param hopper.angle --out " + (d / "sweep").string() +
                          " > /dev/null").c_str()),

@@ -4,7 +4,8 @@
 usage: /usr/bin/python3 analysis/plots/make_figures.py ANALYSIS.h5 --out DIR
 
 Writes PNG and PDF of: the discharge curve with the observation window; mean and standard-deviation
-half-plane maps; raw and normalised axis space-time diagrams; autocorrelation maps and profiles; the
+half-plane maps; raw and normalised axis space-time diagrams; autocorrelation maps and profiles (A(T, z)
+and A(dt) at the probe with their 95% noise bands, the period marked where there is one); the
 half-plane signals at the stacking point and the stacked waveforms over two periods; stacked cycle
 snapshots; stacked vertical and radial signals and the arrival-time maps with propagation arrows;
 the COV profiles along the axis.
@@ -89,6 +90,11 @@ def fig_spacetime(a, out, kind):
     return save(fig, out, f"spacetime_{kind}")
 
 
+def summary_key(q):
+    """summary.json names the speed "velocity"."""
+    return "velocity" if q == "speed" else q
+
+
 def fig_autocorrelation(a, out):
     lag = a["/autocorrelation/lag"]
     z = a["/grid/axis/z"]
@@ -97,7 +103,7 @@ def fig_autocorrelation(a, out):
         m = a[f"/autocorrelation/{q}/map"]
         im = ax.imshow(np.ma.masked_invalid(m.T), origin="lower", aspect="auto", cmap="RdBu_r", vmin=-1, vmax=1,
                        extent=[lag[0], lag[-1], z[0], z[-1]], interpolation="nearest")
-        T = a.s("period_" + ("velocity" if q == "speed" else q))
+        T = a.s("period_" + summary_key(q))
         if np.isfinite(T):
             ax.axvline(T, color="k", lw=0.8, ls="--", label=f"T = {T:.4g}")
             ax.legend(fontsize=8, loc="upper right")
@@ -114,13 +120,29 @@ def fig_autocorrelation(a, out):
                 if isinstance(a.f["/settings"].attrs.get("periodic_threshold", "0.5"), bytes)
                 else a.f["/settings"].attrs.get("periodic_threshold", "0.5"))
     for q, c in zip(AXIS_QUANTITIES, ["tab:red", "tab:blue", "tab:green"]):
+        key = summary_key(q)
+        status = a.summary.get(f"period_{key}_status", "?")
         ax1.plot(a[f"/autocorrelation/{q}/at_period"], z, color=c, lw=1, label=LABELS[q][0])
-        ax2.plot(lag, a[f"/autocorrelation/{q}/at_probe"], color=c, lw=1, label=LABELS[q][0])
-    for key, c in (("onset_z_velocity", "tab:red"), ("onset_z_coordination", "tab:blue")):
-        v = a.s(key)
-        if np.isfinite(v):
-            ax1.axhline(v, color=c, ls=":", lw=0.8)
+        if a.has(f"/autocorrelation/{q}/at_period_band"):
+            ax1.plot(a[f"/autocorrelation/{q}/at_period_band"], z, color=c, lw=0.8, ls=":")
+        ax2.plot(lag, a[f"/autocorrelation/{q}/at_probe"], color=c, lw=1, label=f"{LABELS[q][0]} ({status})")
+        if a.has(f"/autocorrelation/{q}/band_at_probe"):
+            ax2.plot(lag, a[f"/autocorrelation/{q}/band_at_probe"], color=c, lw=0.8, ls=":")
+        # The period where there is one; otherwise the dominant peak that was not one, hollow.
+        T, peak, value = a.s(f"period_{key}"), a.s(f"peak_lag_{key}"), a.s(f"max_autocorrelation_{key}")
+        if np.isfinite(T):
+            ax2.axvline(T, color=c, lw=0.8, ls="--")
+            ax2.plot([T], [value], "o", color=c, ms=5)
+        elif np.isfinite(peak):
+            ax2.plot([peak], [value], "o", mfc="none", color=c, ms=6)
+    ax2.plot([], [], "k:", lw=0.8, label="95% noise band (Bartlett)")
+    ax2.plot([], [], "ko", ms=5, label="period T")
+    ax2.plot([], [], "ko", mfc="none", ms=6, label="dominant peak, not periodic")
+    ax2.axhline(thr, color="k", ls="--", lw=0.6)
     ax1.axvline(thr, color="k", ls="--", lw=0.8, label=f"threshold {thr:g}")
+    ax1.plot([], [], "k:", lw=0.8, label="noise band at T")
+    if not np.isfinite(a["/autocorrelation/speed/at_period"]).any():
+        ax1.set_title("no period at the probe: no A(T, z)", fontsize=9)
     ax1.set_xlabel("autocorrelation at the period, A(T, z) [-]")
     ax1.set_ylabel("height z on the axis [D]")
     ax1.set_xlim(-1, 1.05)
@@ -167,7 +189,9 @@ def fig_stacking(a, out):
         ax.set_ylabel(label(q))
         ax.set_title(f"stacked over {int(a.s('stack_periods'))} periods, T = {T:.4g}", fontsize=9)
         ax.grid(alpha=0.3)
-    fig.suptitle(f"velocity lags coordination by {a.s('lag_velocity_coordination'):.3f} T (first harmonics)", fontsize=10)
+    lag_text = a.summary.get("lag_velocity_coordination_text", "")
+    note = a.summary.get("stack_periods_note", "")
+    fig.suptitle(f"{lag_text} (first harmonics); {note}", fontsize=10)
     fig.tight_layout()
     return save(fig, out, "stacking")
 

@@ -6,7 +6,8 @@ usage: /usr/bin/python3 analysis/plots/sweep_figures.py SUMMARY_JSON... --param 
 
 Four-panel plot against the varied parameter (its value is read from each summary's copied run
 config, key `section.key`): discharge rate; velocity mean +- std and COV at the probe; coordination
-mean +- std and COV at the probe; maximum autocorrelation of velocity and the period where it occurs.
+mean +- std and COV at the probe; maximum autocorrelation of velocity and the period where it occurs
+(hollow: the dominant peak's lag of a run whose status is not "periodic").
 With analysis.h5 files (--analysis, or analysis.h5 beside each summary.json), also the axial COV
 profiles of velocity and coordination of all runs on one plot. PNG and PDF.
 """
@@ -61,6 +62,12 @@ def four_panels(runs, param, out):
     ax.set_ylabel("maximum autocorrelation of velocity [-]")
     ax2 = ax.twinx()
     ax2.plot(x, g("period_velocity"), "bs--", label="period")
+    # Runs without a period still show where their dominant peak was (hollow), as summary.json keeps it.
+    peak = g("peak_lag_velocity")
+    other = ~np.isfinite(g("period_velocity")) & np.isfinite(peak)
+    if other.any():
+        ax2.plot(x[other], peak[other], "bs", mfc="none", label="dominant peak, not periodic")
+    ax2.legend(fontsize=8, loc="upper right")
     ax2.set_ylabel("period T [time units]", color="b")
     ax.set_title("periodicity of velocity at the probe", fontsize=9)
     for a in axes[1]:
