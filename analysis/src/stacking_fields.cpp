@@ -24,6 +24,8 @@ double waveform_std(const std::vector<double>& w) {
   const double m = sum / n;
   return std::sqrt(std::max(0.0, sum2 / n - m * m));
 }
+
+// What was stacked against what was asked, in words for summary.json and the warning.
 std::string stack_note(double period, double window, int stacked, int asked) {
   if (!std::isfinite(period)) return "no period at the probe: nothing stacked";
   char b[256];
