@@ -1,4 +1,5 @@
-// Stacking, autocorrelation and phase tools on signals with closed-form answers.
+// Stacking, phase and time-series tools on signals with closed-form answers (the autocorrelation and
+// the period: analysis_period_detection_test).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -60,6 +61,32 @@ TEST(AnalysisStacking, PhaseLagOfShiftedWaveforms) {
   EXPECT_NEAR(phase_lag_fraction(b, a), -0.23, 1e-12);
 }
 
+TEST(AnalysisStacking, LagIsWrappedIntoMinusHalfToHalfWithAntiPhaseAtPlusHalf) {
+  EXPECT_DOUBLE_EQ(wrap_lag_fraction(0.5), 0.5);
+  EXPECT_DOUBLE_EQ(wrap_lag_fraction(-0.5), 0.5);
+  EXPECT_NEAR(wrap_lag_fraction(-0.5 - 1e-12), 0.5, 1e-11);
+  EXPECT_DOUBLE_EQ(wrap_lag_fraction(-0.5 + 1e-12), 0.5);  // round-off of an anti-phase pair: +1/2
+  EXPECT_NEAR(wrap_lag_fraction(0.7), -0.3, 1e-15);
+  EXPECT_NEAR(wrap_lag_fraction(1.2), 0.2, 1e-15);
+  EXPECT_DOUBLE_EQ(wrap_lag_fraction(-0.2), -0.2);
+  EXPECT_DOUBLE_EQ(wrap_lag_fraction(-0.4999), -0.4999);
+  // Anti-phase waveforms: +1/2 whichever is taken first, never -1/2.
+  std::vector<double> a(64), b(64);
+  for (int j = 0; j < 64; ++j) {
+    a[j] = std::sin(2 * kPi * j / 64.0 + 0.1);
+    b[j] = -a[j];
+  }
+  EXPECT_NEAR(phase_lag_fraction(a, b), 0.5, 1e-12);
+  EXPECT_NEAR(phase_lag_fraction(b, a), 0.5, 1e-12);
+  EXPECT_EQ(lag_text(phase_lag_fraction(a, b), "velocity", "coordination"), "velocity lags coordination by 0.50 T");
+}
+
+TEST(AnalysisStacking, LagTextSaysLagsForPositiveAndLeadsForNegative) {
+  EXPECT_EQ(lag_text(0.2, "velocity", "coordination"), "velocity lags coordination by 0.20 T");
+  EXPECT_EQ(lag_text(-0.2, "velocity", "coordination"), "velocity leads coordination by 0.20 T");
+  EXPECT_EQ(lag_text(NAN, "velocity", "coordination"), "no lag: no period to stack over");
+}
+
 TEST(AnalysisStacking, ArrivalOfExtremaOfCosine) {
   // cos(2 pi (phi - 0.3)) peaks at 0.3 T and is lowest at 0.8 T; 0.3 T lies between bins.
   const double T = 0.1;
@@ -68,23 +95,6 @@ TEST(AnalysisStacking, ArrivalOfExtremaOfCosine) {
   // A parabola through three samples of a cosine 1/50 of a period apart locates its top within 1e-4 T.
   EXPECT_NEAR(arrival_of_maximum(w, T), 0.3037 * T, 1e-4 * T);
   EXPECT_NEAR(arrival_of_minimum(w, T), 0.8037 * T, 1e-4 * T);
-}
-
-TEST(AnalysisAutocorrelation, SinusoidPeaksAtItsPeriodNotAtMultiples) {
-  const double dt = 0.002, T = 0.0937;
-  const auto s = sinusoid(1000, dt, T, 3, 1, 0.4);
-  const auto a = autocorrelation({s.data(), s.size(), 1}, 250);
-  EXPECT_NEAR(a[0], 1.0, 1e-12);
-  const Peak p = dominant_peak(a);
-  EXPECT_NEAR(p.lag * dt, T, 0.01 * T);
-  EXPECT_GT(p.value, 0.95);
-}
-
-TEST(AnalysisAutocorrelation, NoPeriodInAMonotoneSignal) {
-  std::vector<double> s(400);
-  for (std::size_t k = 0; k < s.size(); ++k) s[k] = 0.01 * k;
-  const auto a = autocorrelation({s.data(), s.size(), 1}, 100);
-  EXPECT_TRUE(std::isnan(dominant_peak(a).lag));
 }
 
 TEST(AnalysisTimeSeries, NormalisedHasZeroMeanUnitVarianceAndSkipsMissing) {

@@ -12,6 +12,7 @@
 
 #include "analysis_output.hpp"
 #include "analyzer.hpp"
+#include "findings_table.hpp"
 #include "app/commands.hpp"
 #include "hdf5_util.hpp"
 
@@ -75,7 +76,7 @@ int hf::app::analyze_main(int argc, char** argv) {
   AnalysisSettings s;
   std::string run_path, out_path, summary_path;
   bool force = false, quiet = false;
-  double window_start = NAN, window_end = NAN, probe_below = NAN, probe_r = NAN, fit_end = NAN;
+  double window_start = NAN, window_end = NAN, probe_below = NAN, probe_r = NAN, fit_end = NAN, max_lag = NAN;
 
   po::options_description opts(
       "usage: hopperflow analyze RUN.h5 [options]\n\n"
@@ -105,9 +106,11 @@ int hf::app::analyze_main(int argc, char** argv) {
     ("grid-spacing", po::value(&s.grid_spacing)->default_value(s.grid_spacing), "half-plane grid spacing (D); 0: chosen for --grid-points")
     ("grid-points", po::value(&s.grid_points)->default_value(s.grid_points), "wanted points per half-plane when --grid-spacing is 0")
     ("axis-spacing", po::value(&s.axis_spacing)->default_value(s.axis_spacing), "axis sampling interval (D)")
-    ("max-lag", po::value(&s.max_lag)->default_value(s.max_lag), "longest autocorrelation lag (time units)")
+    ("max-lag", po::value(&max_lag), "longest autocorrelation lag (time units; default: half the window, "
+       "the most it may be: only narrows the search)")
     ("periodic-threshold", po::value(&s.periodic_threshold)->default_value(s.periodic_threshold),
-       "A(T, z) at or above this: the height is periodic (onset heights); also the stacking-coherence threshold")
+       "A(T, z) at or above this and above its 95% noise band: periodic (status, onset heights); also the "
+       "stacking-coherence threshold")
     ("stack-periods", po::value(&s.stack_periods)->default_value(s.stack_periods), "periods stacked")
     ("stack-bins", po::value(&s.stack_bins)->default_value(s.stack_bins), "phase bins per stacked period; 0: T/dt")
     ("discharge-fit-start", po::value(&s.discharge_fit_start)->default_value(s.discharge_fit_start),
@@ -121,7 +124,7 @@ int hf::app::analyze_main(int argc, char** argv) {
     ("source", po::value(&s.source)->default_value(s.source),
        "where the Eulerian fields come from: eulerian (the run's in-situ record /eulerian, output.eulerian = on), "
        "frames (sampled from the frames in the window), auto (the record when the run has one)")
-    ("quiet,q", po::bool_switch(&quiet), "no progress on stderr");
+    ("quiet,q", po::bool_switch(&quiet), "no progress on stderr (the findings still go to stdout)");
   // clang-format on
   po::options_description hidden;
   hidden.add_options()("run", po::value(&run_path));
@@ -151,6 +154,7 @@ int hf::app::analyze_main(int argc, char** argv) {
   s.probe_below_surface = probe_below;
   s.probe_r = probe_r;
   s.discharge_fit_end = fit_end;
+  s.max_lag = max_lag;
 
   const fs::path run(run_path);
   const fs::path out = out_path.empty() ? run.parent_path() / "analysis.h5" : fs::path(out_path);
@@ -184,9 +188,10 @@ int hf::app::analyze_main(int argc, char** argv) {
     write_atomically(summary, [&](const std::string& p) { hf::analysis::write_summary_json(result, p); });
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!quiet)
-      std::fprintf(stderr, "analyze: %s and %s written in %s (period of velocity at z = %.2f D: %.5g)\n",
-                   out.string().c_str(), summary.string().c_str(), duration_text(secs).c_str(),
-                   result.scalar("probe_z"), result.scalar("period_velocity"));
+      std::fprintf(stderr, "analyze: %s and %s written in %s\n", out.string().c_str(), summary.string().c_str(),
+                   duration_text(secs).c_str());
+    // The findings are the command's result, not progress: on stdout, with or without --quiet.
+    std::cout << hf::analysis::findings_table(result) << std::flush;
   } catch (const std::invalid_argument& e) {
     std::cerr << "\nhopperflow analyze: " << e.what() << '\n';
     return 2;
