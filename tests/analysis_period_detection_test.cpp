@@ -1,4 +1,4 @@
-// Period detection on signals with known answers: the fixed-pair autocorrelation, Bartlett's band,
+// Period detection on signals with known answers: the lagged (fixed-pair) correlation, Bartlett's band,
 // the status rules on constructed autocorrelations, and sinusoids with noise, harmonics, white noise
 // and a drift sampled every 0.002 in windows of 2 and 8 time units (the study's dt; its window is 2).
 #include <gtest/gtest.h>
@@ -53,8 +53,8 @@ Autocorrelation cosine_autocorrelation(std::size_t longest_lag, double period, d
 }  // namespace
 
 TEST(AnalysisAutocorrelation, FixedPairsGiveTheCosineOfTheLagForWholePeriods) {
-  // T = 50 samples; the window (1000 samples) and the P = 500 start times hold whole periods, so the
-  // normalised signal is sqrt2 sin exactly and A(l) = (2/P) sum sin(wt) sin(w(t+l)) = cos(wl): the
+  // T = 50 samples; the P = 500 samples of both segments hold whole periods, so each is a sinusoid of
+  // zero mean and variance 1/2 and their correlation is (2/P) sum sin(wt) sin(w(t+l)) = cos(wl): the
   // double-frequency term sums to zero over P. With sum / (n - l) it would not (n - l = 510: 2e-3).
   std::vector<double> x(1000);
   for (std::size_t k = 0; k < x.size(); ++k) x[k] = 3 + std::sin(2 * kPi * k / 50.0 + 0.4);
@@ -73,12 +73,28 @@ TEST(AnalysisAutocorrelation, MissingSamplesAreLeftOutOfThePairsTheyBelongTo) {
   const Autocorrelation a = autocorrelation({x.data(), x.size(), 1}, 5);
   const std::vector<std::size_t> expected = {5, 4, 4, 5, 5, 5};
   EXPECT_EQ(a.pairs, expected);
-  const std::vector<double> q = normalised({x.data(), x.size(), 1});
-  double sum = 0;  // lag 1: t = 0, 3, 4, 5 (t = 1 pairs with the missing sample, t = 2 is it)
-  for (std::size_t t : {0u, 3u, 4u, 5u}) sum += q[t] * q[t + 1];
-  EXPECT_NEAR(a.value[1], sum / 4, 1e-15);
+  // Lag 1: the Pearson correlation of x(t) and x(t + 1) over t = 0, 3, 4, 5 (t = 1 pairs with the
+  // missing sample, t = 2 is it): (1, 4), (2, 8), (8, 5), (5, 3).
+  const double u[] = {1, 2, 8, 5}, v[] = {4, 8, 5, 3};
+  double mu = 0, mv = 0;
+  for (int k = 0; k < 4; ++k) mu += u[k] / 4, mv += v[k] / 4;
+  double cuv = 0, cuu = 0, cvv = 0;
+  for (int k = 0; k < 4; ++k) cuv += (u[k] - mu) * (v[k] - mv), cuu += (u[k] - mu) * (u[k] - mu), cvv += (v[k] - mv) * (v[k] - mv);
+  EXPECT_NEAR(a.value[1], cuv / std::sqrt(cuu * cvv), 1e-14);
+  EXPECT_NEAR(a.value[0], 1.0, 1e-15);
   EXPECT_THROW(autocorrelation({x.data(), x.size(), 1}, 11), std::invalid_argument);
   EXPECT_THROW(autocorrelation({x.data(), x.size(), 1}, 0), std::invalid_argument);
+}
+
+TEST(AnalysisAutocorrelation, EachSegmentIsScaledByItselfSoAnAmplitudeDriftKeepsItWithinOne) {
+  // A sinusoid whose amplitude grows tenfold over the window: a product normalised by the whole
+  // window's variance would exceed 1 at a whole period; the correlation stays at most 1 and is 1 at 0.
+  std::vector<double> x(1001);
+  for (std::size_t k = 0; k < x.size(); ++k) x[k] = (1 + 9.0 * k / 1000) * std::sin(2 * kPi * k / 50.0);
+  const Autocorrelation a = autocorrelation({x.data(), x.size(), 1}, 500);
+  EXPECT_NEAR(a.value[0], 1.0, 1e-14);
+  for (std::size_t l = 0; l <= 500; ++l) EXPECT_LE(a.value[l], 1.0 + 1e-14) << l;
+  EXPECT_GT(a.value[50], 0.99);
 }
 
 TEST(AnalysisPeriodDetection, BartlettBandSumsTheSquaresOfTheZeroLagDecay) {
@@ -219,12 +235,9 @@ TEST(AnalysisPeriodDetection, WhiteNoiseAndADriftHaveNoPeriod) {
     const Found w = detect(white, L);
     EXPECT_EQ(w.search.status, PeriodStatus::none);
     EXPECT_TRUE(std::isnan(w.search.lag));
-    // A drift's fixed-pair autocorrelation is a straight line falling through zero (q~(t + l) =
-    // q~(t) + l c): no maximum after the decay.
+    // Two segments of a straight line are perfectly correlated at every lag: A never decays, no peak.
     const Found d = detect(drift, L);
     EXPECT_EQ(d.search.status, PeriodStatus::none);
-    const double slope = d.a.value[1] - d.a.value[0];
-    EXPECT_LT(slope, 0);
-    for (std::size_t l = 2; l <= L; ++l) EXPECT_NEAR(d.a.value[l] - d.a.value[l - 1], slope, 1e-12) << l;
+    for (std::size_t l = 0; l <= L; ++l) EXPECT_NEAR(d.a.value[l], 1.0, 1e-12) << l;
   }
 }

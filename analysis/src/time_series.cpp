@@ -54,15 +54,26 @@ Autocorrelation autocorrelation(SignalView s, std::size_t longest_lag) {
     }
   }
   Autocorrelation a{std::vector<double>(L + 1, kNaN), std::vector<std::size_t>(L + 1, P)};
+  // Complete signals: the segments' sums from prefix sums, only the cross sum per lag.
+  std::vector<double> sum1(s.n + 1, 0.0), sum2(s.n + 1, 0.0);
+  for (std::size_t k = 0; k < s.n; ++k) sum1[k + 1] = sum1[k] + q[k], sum2[k + 1] = sum2[k] + q[k] * q[k];
   for (std::size_t l = 0; l <= L; ++l) {
-    double sum = 0;
-    for (std::size_t t = 0; t < P; ++t) sum += q[t] * q[t + l];
+    double sx = sum1[P], sxx = sum2[P], sy = sum1[l + P] - sum1[l], syy = sum2[l + P] - sum2[l], sxy = 0, n = P;
+    for (std::size_t t = 0; t < P; ++t) sxy += q[t] * q[t + l];
     if (!complete) {
-      double count = 0;
-      for (std::size_t t = 0; t < P; ++t) count += present[t] * present[t + l];
-      a.pairs[l] = static_cast<std::size_t>(count);
+      // Each segment's sums over the pairs where the other sample is present too.
+      sx = sxx = sy = syy = n = 0;
+      for (std::size_t t = 0; t < P; ++t) {
+        const double mx = present[t + l], my = present[t];
+        n += mx * my;
+        sx += mx * q[t], sxx += mx * q[t] * q[t];
+        sy += my * q[t + l], syy += my * q[t + l] * q[t + l];
+      }
+      a.pairs[l] = static_cast<std::size_t>(n);
     }
-    if (a.pairs[l] > 0) a.value[l] = sum / static_cast<double>(a.pairs[l]);
+    if (!(n > 1)) continue;
+    const double vx = sxx - sx * sx / n, vy = syy - sy * sy / n;
+    if (vx > 0 && vy > 0) a.value[l] = (sxy - sx * sy / n) / std::sqrt(vx * vy);
   }
   return a;
 }

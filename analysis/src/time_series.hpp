@@ -21,12 +21,14 @@ MeanStd mean_std(SignalView s);
 // (q - mean) / std, NaN where q is missing or the signal has no variance (std <= 1e-10 |mean|).
 std::vector<double> normalised(SignalView s);
 
-// The autocorrelation with the same number of pairs at every lag: with L the longest lag and
-// P = n - L, A(l) = (1/P'_l) sum_{t=0}^{P-1} q(t) q(t + l) for l = 0..L, over the pairs where both
-// samples are present (P'_l of them), q normalised (zero mean, unit std) over the whole signal.
-// Every lag averages the same stretch of start times, so A(l) at a long lag is not the mean of fewer,
-// later pairs than A at a short one (as sum / (n - l) would be), and its noise does not grow with l.
-// A(0) is the mean square of q over the first P samples: near 1, not exactly 1.
+// The autocorrelation as the study defines it, "the correlation of Q(t, z) with Q(t + dt, z)", with
+// the same number of pairs at every lag: with L the longest lag and P = n - L, A(l) is the Pearson
+// correlation of the segments q(0 .. P-1) and q(l .. l+P-1), l = 0..L, over the pairs where both
+// samples are present (P'_l of them). Every lag correlates the same number of samples, so its noise
+// does not grow with l as that of sum / (n - l) does; each segment is centred and scaled by itself,
+// so A(0) = 1 and |A| <= 1 even where the amplitude drifts over the window (a product normalised by
+// the whole window's variance exceeded 1 on the reference run's first half-window: 0.998 against a
+// Pearson 0.974 for speed at z = 40).
 struct Autocorrelation {
   std::vector<double> value;       // A(l), l = 0..L; NaN where no pair is present
   std::vector<std::size_t> pairs;  // P'_l
