@@ -2,7 +2,8 @@
 # Installs, from Debian's packages, whatever hopperflow needs that this machine lacks.
 set -euo pipefail
 packages=(build-essential cmake pkg-config git libbullet-dev libeigen3-dev libhdf5-dev
-          libboost-program-options-dev libgtest-dev python3 python3-numpy python3-h5py python3-matplotlib)
+          libboost-program-options-dev libgtest-dev python3 python3-numpy python3-h5py python3-matplotlib
+          slurm-wlm munge procps)  # the last three: the local Slurm cluster of scripts/slurm_local.sh
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
