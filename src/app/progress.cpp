@@ -28,8 +28,14 @@ std::string duration_text(double s) {
 
 Progress::Progress(std::string stage, double total_time) : Progress(std::move(stage), total_time, std::cerr, isatty(2)) {}
 
-Progress::Progress(std::string stage, double total_time, std::ostream& out, bool tty)
-    : stage_(std::move(stage)), total_(total_time), out_(out), tty_(tty), start_(Clock::now()), last_draw_(start_) {}
+Progress::Progress(std::string stage, double total_time, std::ostream& out, bool tty, std::string prefix)
+    : stage_(std::move(stage)),
+      prefix_(std::move(prefix)),
+      total_(total_time),
+      out_(out),
+      tty_(tty),
+      start_(Clock::now()),
+      last_draw_(start_) {}
 
 std::string Progress::line(double sim_time, std::uint64_t steps, std::size_t grains, double wall) const {
   // Rates over less than a tenth of a second say nothing yet.
@@ -52,7 +58,7 @@ void Progress::draw(double wall) {
     out_ << '\r' << text << std::string(last_width_ > text.size() ? last_width_ - text.size() : 0, ' ') << std::flush;
     last_width_ = text.size();
   } else {
-    out_ << text << '\n' << std::flush;
+    out_ << prefix_ << text << '\n' << std::flush;
   }
   drawn_ = true;
 }

@@ -15,8 +15,9 @@ class Progress {
 
   // Writes to stderr, redrawing in place iff stderr is a terminal.
   Progress(std::string stage, double total_time);
-  // For tests and other streams: `tty` chooses the redraw style.
-  Progress(std::string stage, double total_time, std::ostream& out, bool tty);
+  // For tests and other streams: `tty` chooses the redraw style; `prefix` starts each line
+  // (run.log's lines start with "progress: ", which `hopperflow sweep --status` looks for).
+  Progress(std::string stage, double total_time, std::ostream& out, bool tty, std::string prefix = "");
 
   // Cheap when called every step: returns at once unless a redraw is due.
   void update(double sim_time, std::uint64_t steps_done, std::size_t grains_left);
@@ -27,6 +28,7 @@ class Progress {
 
  private:
   std::string stage_;
+  std::string prefix_;
   double total_;
   std::ostream& out_;
   bool tty_;

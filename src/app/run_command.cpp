@@ -18,6 +18,7 @@
 #include "core/log.hpp"
 #include "io/io_error.hpp"
 #include "sim/run_driver.hpp"
+#include "sweep/slurm_job.hpp"
 
 namespace {
 
@@ -135,6 +136,9 @@ int hf::app::run_main(int argc, char** argv) {
     log_file << "---- hopperflow run " << config_path;
     for (const auto& s : sets) log_file << " --set " << s;
     log_file << (resume ? " --resume" : "") << '\n';
+    // Under Slurm: which job and array task ran (or continued) this run, here and in run.h5.
+    const hf::SlurmJob job = hf::slurm_job_from_environment();
+    if (job.in_slurm()) log_file << "slurm: " << job.text() << '\n';
 
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
@@ -142,24 +146,29 @@ int hf::app::run_main(int argc, char** argv) {
     req.config = config;
     req.resume = resume;
     req.stop = &g_stop;
-    // One progress line per stage (src/app/progress.hpp: in place on a terminal).
-    std::unique_ptr<hf::app::Progress> bar;
+    req.provenance = job.provenance();
+    // One progress line per stage (src/app/progress.hpp: in place on a terminal), and the same
+    // line in run.log every 30 s, where `hopperflow sweep --status` reads how far a run is.
+    std::unique_ptr<hf::app::Progress> bar, logged;
     std::string bar_stage;
-    if (!term.quiet)
-      req.progress = [&](const hf::RunProgress& p) {
-        std::lock_guard lock(term.mu);
-        if (!bar || bar_stage != p.stage) {
-          if (bar) bar->finish();
-          bar = std::make_unique<hf::app::Progress>(p.stage, p.end_time);
-          bar_stage = p.stage;
-        }
-        bar->update(p.time, p.steps, p.grains);
-        term.progress_shown = isatty(STDERR_FILENO);
-      };
+    req.progress = [&](const hf::RunProgress& p) {
+      std::lock_guard lock(term.mu);
+      if (!logged || bar_stage != p.stage) {
+        if (bar) bar->finish();
+        if (logged) logged->finish();
+        if (!term.quiet) bar = std::make_unique<hf::app::Progress>(p.stage, p.end_time);
+        logged = std::make_unique<hf::app::Progress>(p.stage, p.end_time, log_file, false, "progress: ");
+        bar_stage = p.stage;
+      }
+      if (bar) bar->update(p.time, p.steps, p.grains);
+      logged->update(p.time, p.steps, p.grains);
+      term.progress_shown = bar && isatty(STDERR_FILENO);
+    };
     const hf::RunSummary s = hf::run_simulation(req);
     {
       std::lock_guard lock(term.mu);
       if (bar) bar->finish();
+      if (logged) logged->finish();
       term.progress_shown = false;
     }
     if (s.interrupted) return 130;

@@ -367,6 +367,14 @@ void RunFileWriter::append_frame(double time, const Particles& p, const std::vec
   write_xdmf(s.xdmf, std::filesystem::path(path).filename().string(), s.xdmf_frames);
 }
 
+void RunFileWriter::append_provenance(const std::string& key, const std::string& value) {
+  State& s = *s_;
+  s.require_open();
+  h5::Id cfg = h5::open_group(s.file, "/config", s.path);
+  const std::string before = H5Aexists(cfg, key.c_str()) > 0 ? h5::read_string_attr(cfg, key, s.path) : "";
+  h5::write_string_attr(cfg, key, before.empty() ? value : before + " " + value, s.path);
+}
+
 void RunFileWriter::flush() {
   s_->require_open();
   s_->flush_all();

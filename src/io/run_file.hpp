@@ -69,6 +69,10 @@ class RunFileWriter {
   // frame and flush.
   void append_discharge(double time, double grains_passed, double mass_passed);
 
+  // Appends `value` to the /config attribute `key` (created when missing), space separated:
+  // provenance that grows with each resume, such as the jobs that continued the run.
+  void append_provenance(const std::string& key, const std::string& value);
+
   // Writes buffered records and flushes to disk. Call it before writing a checkpoint so that
   // the run file holds everything up to the checkpoint time.
   void flush();

@@ -331,6 +331,7 @@ RunSummary run_simulation(const RunRequest& req) {
     initial_mass = ckpt->initial_mass;
     initial_grains = ckpt->initial_grains;
     writer.emplace(RunFileWriter::reopen_for_resume(out, static_cast<double>(ckpt->step) * dt));
+    for (const auto& [k, v] : req.provenance) writer->append_provenance("resume." + k, v);
     log_info("resume: from step " + std::to_string(ckpt->step) + " (t = " + fmt(ckpt->step * dt) + ")");
   } else {
     set_world_bounds(settings, start, hopper, depth);
@@ -342,6 +343,7 @@ RunSummary run_simulation(const RunRequest& req) {
     fs::remove(ckpt_path);
     provenance["run.initial_grains"] = std::to_string(initial_grains);
     provenance["run.initial_mass"] = fmt(initial_mass);
+    provenance.insert(req.provenance.begin(), req.provenance.end());
     writer.emplace(out, c, start, provenance);
     sim = make_simulation(std::move(start), settings, "time.dt", dt);
     add_world_walls(*sim, c, hopper);

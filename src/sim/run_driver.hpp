@@ -2,6 +2,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 
 #include "core/config.hpp"
@@ -31,6 +32,10 @@ struct RunRequest {
   bool resume = false;
   const std::atomic<bool>* stop = nullptr;  // set by SIGINT/SIGTERM: checkpoint and return
   std::function<void(const RunProgress&)> progress;
+  // Extra /config attributes of the run file (e.g. slurm.job_id): written when the run file is
+  // made; a resume adds each value to the attribute "resume.<key>" (one word per resume, in
+  // order). Provenance only: not part of the config a resume must match.
+  std::map<std::string, std::string> provenance;
 };
 
 struct RunSummary {
