@@ -383,7 +383,8 @@ RunSummary run_simulation(const RunRequest& req) {
   const auto t0 = std::chrono::steady_clock::now();
   double grain_steps = 0;
   const std::uint64_t chunk = 200;
-  auto last_report = t0;
+  // The first report comes with the first chunk, so that a short or stopped discharge is seen.
+  auto last_report = t0 - std::chrono::seconds(1);
   while (s < sched.end) {
     const std::uint64_t next = sched.next_event(s);
     while (s < next) {
@@ -401,7 +402,7 @@ RunSummary run_simulation(const RunRequest& req) {
         p.time = static_cast<double>(s) * dt;
         p.end_time = static_cast<double>(sched.end) * dt;
         p.steps = s - (ckpt ? ckpt->step : 0);
-        p.steps_per_second = static_cast<double>(p.steps) / wall;
+        p.steps_per_second = wall > 0 ? static_cast<double>(p.steps) / wall : 0;
         p.grains = sim->grains().size();
         p.eta_seconds = p.steps_per_second > 0 ? static_cast<double>(sched.end - s) / p.steps_per_second : -1;
         req.progress(p);
