@@ -1,6 +1,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The tests that submit to Slurm share one local cluster (scripts/slurm_local.sh), started once
+# before them and stopped after them, in a folder and on ports of their own (a developer's
+# cluster on the defaults is left alone). Where it cannot start, slurm_cluster_start fails
+# with the reason and ctest does not run them: the run fails, nothing is skipped.
+set(HOPPERFLOW_TEST_SLURM_DIR /tmp/hopperflow-slurm-ctest)
+set(HOPPERFLOW_TEST_SLURM_ENV HOPPERFLOW_SLURM_DIR=${HOPPERFLOW_TEST_SLURM_DIR} HOPPERFLOW_SLURM_PORT=16827)
+add_test(NAME slurm_cluster_start COMMAND ${CMAKE_SOURCE_DIR}/scripts/slurm_local.sh start)
+add_test(NAME slurm_cluster_stop COMMAND ${CMAKE_SOURCE_DIR}/scripts/slurm_local.sh stop)
+set_tests_properties(slurm_cluster_start PROPERTIES FIXTURES_SETUP slurm_cluster TIMEOUT 60
+  ENVIRONMENT "${HOPPERFLOW_TEST_SLURM_ENV}")
+set_tests_properties(slurm_cluster_stop PROPERTIES FIXTURES_CLEANUP slurm_cluster TIMEOUT 60
+  ENVIRONMENT "${HOPPERFLOW_TEST_SLURM_ENV}")
+
 # One executable per test file, named after the physics or contract it checks,
 # so a test binary builds and runs on its own.
 file(GLOB HOPPERFLOW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
@@ -11,5 +24,10 @@ foreach(src ${HOPPERFLOW_TEST_SOURCES})
   target_compile_definitions(${name} PRIVATE
     HOPPERFLOW_BINARY="$<TARGET_FILE:hopperflow>" HOPPERFLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   add_dependencies(${name} hopperflow)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  if(name MATCHES "^slurm_")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED slurm_cluster
+      RESOURCE_LOCK slurm_cluster ENVIRONMENT "SLURM_CONF=${HOPPERFLOW_TEST_SLURM_DIR}/slurm.conf")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  endif()
 endforeach()

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -24,16 +25,17 @@ inline int run_binary(const std::vector<std::string>& args) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
-// `hopperflow run ARGS --quiet` as a child process, not waited for; -1 if it did not start.
-inline pid_t spawn_run(std::vector<std::string> args) {
-  args.insert(args.begin(), {HOPPERFLOW_BINARY, "run"});
-  args.push_back("--quiet");
+// `hopperflow ARGS` as a child process, not waited for; -1 if it did not start.
+inline pid_t spawn_hopperflow(std::vector<std::string> args) {
+  args.insert(args.begin(), HOPPERFLOW_BINARY);
   std::vector<char*> argv;
   for (auto& s : args) argv.push_back(s.data());
   argv.push_back(nullptr);
-  // Its warnings (the interruption's) would interleave with the test's output.
+  // Its messages (the interruption's warnings, a sweep's commands) would interleave with the
+  // test's output.
   posix_spawn_file_actions_t quiet;
   posix_spawn_file_actions_init(&quiet);
+  posix_spawn_file_actions_addopen(&quiet, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&quiet, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
   pid_t pid = -1;
   const int rc = posix_spawn(&pid, HOPPERFLOW_BINARY, &quiet, nullptr, argv.data(), environ);
@@ -41,10 +43,18 @@ inline pid_t spawn_run(std::vector<std::string> args) {
   return rc == 0 ? pid : -1;
 }
 
-// Polls until `file` exists (true) or the child has exited (false, its status in `status`).
-inline bool wait_for_file_while_running(pid_t pid, const std::filesystem::path& file, int& status) {
+// `hopperflow run ARGS --quiet` as a child process, not waited for; -1 if it did not start.
+inline pid_t spawn_run(std::vector<std::string> args) {
+  args.insert(args.begin(), "run");
+  args.push_back("--quiet");
+  return spawn_hopperflow(std::move(args));
+}
+
+// Polls until every one of `files` exists (true) or the child has exited (false, its status in
+// `status`).
+inline bool wait_for_files_while_running(pid_t pid, const std::vector<std::filesystem::path>& files, int& status) {
   for (;;) {
-    if (std::filesystem::exists(file)) return true;
+    if (std::all_of(files.begin(), files.end(), [](const auto& f) { return std::filesystem::exists(f); })) return true;
     if (waitpid(pid, &status, WNOHANG) == pid) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
@@ -56,5 +66,5 @@ inline pid_t spawn_run_until_file(std::vector<std::string> args, const std::file
   status = -1;
   const pid_t pid = spawn_run(std::move(args));
   if (pid < 0) return -1;
-  return wait_for_file_while_running(pid, file, status) ? pid : -1;
+  return wait_for_files_while_running(pid, {file}, status) ? pid : -1;
 }
