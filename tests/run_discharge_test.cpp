@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "child_run.hpp"
+#include "same_run_file.hpp"
 #include "temp_dir.hpp"
 
 #include <chrono>
@@ -88,26 +89,6 @@ TEST(RunDischarge, MassPassedPlusMassInsideIsTheInitialMassAtEveryRecord) {
   for (std::size_t k = 1; k < dis.time.size(); ++k) EXPECT_GE(dis.grains_passed[k] + 1, dis.grains_passed[k - 1]);
 }
 
-void expect_same_frames(const std::string& a_path, const std::string& b_path) {
-  RunFileReader a(a_path), b(b_path);
-  const auto fa = a.frames(), fb = b.frames();
-  ASSERT_EQ(fa.size(), fb.size());
-  for (std::size_t k = 0; k < fa.size(); ++k) {
-    const auto x = a.frame(fa[k].index), y = b.frame(fb[k].index);
-    ASSERT_EQ(x.time, y.time);
-    ASSERT_EQ(x.id, y.id) << "t = " << x.time;
-    for (std::size_t g = 0; g < x.id.size(); ++g) {
-      ASSERT_EQ(x.position[g], y.position[g]) << "t = " << x.time << " grain " << x.id[g];
-      ASSERT_EQ(x.velocity[g], y.velocity[g]) << "t = " << x.time << " grain " << x.id[g];
-      ASSERT_EQ(x.angular_velocity[g], y.angular_velocity[g]) << "t = " << x.time << " grain " << x.id[g];
-    }
-    ASSERT_EQ(x.coordination, y.coordination) << "t = " << x.time;
-  }
-  const auto da = a.discharge(), db = b.discharge();
-  EXPECT_EQ(da.time, db.time);
-  EXPECT_EQ(da.mass_passed, db.mass_passed);
-}
-
 TEST(RunDischarge, RunKilledBetweenCheckpointsThenResumedGivesTheSameFramesBitwise) {
   TempDir dir("resume");
   write_packing(dir.path / "grains.csv");
@@ -139,7 +120,7 @@ TEST(RunDischarge, RunKilledBetweenCheckpointsThenResumedGivesTheSameFramesBitwi
     EXPECT_LT(frames.back().time, duration) << "the killed run had written its last frame";
   }
   ASSERT_EQ(run_binary({"run", ini, "--out", b_out, "--resume"}), 0);
-  expect_same_frames((dir.path / "a" / "run.h5").string(), b_out + "/run.h5");
+  expect_same_run_file((dir.path / "a" / "run.h5").string(), b_out + "/run.h5");
 
   // (2) Deterministic: a finished run whose last checkpoint (t = 1.4) is older than its last
   // frames is what a kill between that checkpoint and the end leaves; resume replays from it.
@@ -147,7 +128,7 @@ TEST(RunDischarge, RunKilledBetweenCheckpointsThenResumedGivesTheSameFramesBitwi
   ASSERT_EQ(run_binary({"run", ini, "--out", c_out}), 0);
   ASSERT_TRUE(fs::exists(fs::path(c_out) / "run.checkpoint.h5"));
   ASSERT_EQ(run_binary({"run", ini, "--out", c_out, "--resume"}), 0);
-  expect_same_frames((dir.path / "a" / "run.h5").string(), c_out + "/run.h5");
+  expect_same_run_file((dir.path / "a" / "run.h5").string(), c_out + "/run.h5");
 }
 
 // SIGINT makes the run checkpoint where it is and exit 130. Before, that checkpoint rebuilt
@@ -182,7 +163,7 @@ TEST(RunDischarge, RunStoppedBySigintAtAnUnscheduledStepThenResumedGivesTheSameF
     EXPECT_LT(partial.frames().back().time, duration);
   }
   ASSERT_EQ(run_binary({"run", ini, "--out", b_out, "--resume"}), 0);
-  expect_same_frames((dir.path / "a" / "run.h5").string(), b_out + "/run.h5");
+  expect_same_run_file((dir.path / "a" / "run.h5").string(), b_out + "/run.h5");
 }
 
 }  // namespace

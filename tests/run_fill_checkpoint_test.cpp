@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "child_run.hpp"
+#include "same_run_file.hpp"
 #include "temp_dir.hpp"
 #include <omp.h>
 
@@ -156,16 +157,7 @@ void expect_same_run(const fs::path& a, const fs::path& b, const Config& config)
     ASSERT_EQ(fa->grains.velocity[k], fb->grains.velocity[k]) << "grain " << k;
     ASSERT_EQ(fa->grains.angular_velocity[k], fb->grains.angular_velocity[k]) << "grain " << k;
   }
-  RunFileReader ra((a / "run.h5").string()), rb((b / "run.h5").string());
-  const auto la = ra.frames(), lb = rb.frames();
-  ASSERT_EQ(la.size(), lb.size());
-  for (std::size_t k = 0; k < la.size(); ++k) {
-    const auto x = ra.frame(la[k].index), y = rb.frame(lb[k].index);
-    ASSERT_EQ(x.time, y.time);
-    ASSERT_EQ(x.id, y.id);
-    ASSERT_EQ(x.position, y.position) << "t = " << x.time;
-    ASSERT_EQ(x.velocity, y.velocity) << "t = " << x.time;
-  }
+  expect_same_run_file((a / "run.h5").string(), (b / "run.h5").string());
   // The fill's checkpoint is gone once fill.h5 holds the packing (none is due in the discharge).
   EXPECT_FALSE(fs::exists(b / "run.checkpoint.h5"));
 }
