@@ -49,7 +49,8 @@ int hf::app::sweep_main(int argc, char** argv) {
   opts.add_options()("help,h", "show this help")("dry-run", po::bool_switch(&dry_run),
                                                   "print the commands, run nothing (Slurm: write the batch scripts, submit nothing)")(
       "only", po::value(&only), "run only the point with this value")(
-      "resume", po::bool_switch(&resume), "continue points that have a checkpoint; skip finished ones")(
+      "resume", po::bool_switch(&resume),
+      "continue points that have a checkpoint; skip finished ones (Slurm: submit only the points not finished)")(
       "no-analysis", po::bool_switch(&skip_analysis), "runs only: no analyze, no figures")(
       "set", po::value(&extra_sets)->composing(), "section.key=value for every run (repeatable), e.g. time.duration=7; each point's resulting config "
       "is checked before any run; not the sweep key, output.file or a key of a point's set.<value>")(

@@ -5,10 +5,11 @@
 //
 //   point.state  the runner's last state, replaced atomically at each change (key = value lines:
 //                state, step, exit, time, host, pid and the Slurm job ids under Slurm)
-//   point.lock   locked (flock) by the runner for as long as it lives. The kernel releases the
-//                lock when the runner ends in any way (exit, kill -9, a crash; on a cluster file
-//                system when the node's lease ends), so point.state saying "running" with the
-//                lock free means the runner died before it could say how it ended.
+//   point.lock   locked (flock) by the runner and its children for as long as any of them
+//                lives. The kernel releases the lock however they end (exit, kill -9, a crash;
+//                on a network file system, a dead node's lock when the server reclaims it), so
+//                point.state saying "running" with the lock free means the runner died before
+//                it could say how it ended.
 #include <optional>
 #include <string>
 
