@@ -45,6 +45,8 @@ const char* kUsage =
     "SIGINT/SIGTERM: the run (in its fill or its discharge) writes a checkpoint at the current\n"
     "step, closes its files and exits with status 130; --resume continues it bit for bit, as\n"
     "from the checkpoints written every output.checkpoint_interval (fill time in the fill).\n"
+    "Under Slurm, run.log and run.h5's /config name the job: slurm.job_id, slurm.array_job_id,\n"
+    "slurm.array_task_id (a resume adds resume.slurm.*); run.log gets a progress line every 30 s.\n"
     "Exit status 2: bad input (the message names the key, the value and what is accepted;\n"
     "nothing written before is overwritten).\n\n";
 

@@ -57,6 +57,7 @@ int run_sweep_point(const SweepPlan& plan, const SweepPoint& p, const std::vecto
   const auto before = read_point_marker(p.out_dir);
   const bool run_done = o.resume && before && (before->step == "analyze" || (before->state == "finished" && before->step == "run"));
   if (!run_done) {
+    if (stop_requested()) return ended("run", 130);  // stopped before it began: nothing to start
     if (o.resume && fs::exists(run_h5)) run.push_back("--resume");
     write_point_marker(p.out_dir, PointMarker::now("running", "run"));
     echo << command_line(run) << std::endl;
