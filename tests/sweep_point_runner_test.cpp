@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "child_run.hpp"
 #include "command_output.hpp"
@@ -70,6 +71,24 @@ TEST(SweepPointRunner, PointHeldByAnotherRunnerIsNotStarted) {
   EXPECT_FALSE(fs::exists(busy / "run.log"));
   EXPECT_FALSE(fs::exists(busy / "point.state"));
   EXPECT_FALSE(fs::exists(small_sweep_point(dir.path, "0.05")));
+}
+
+TEST(SweepPointRunner, PointWhoseRunRefusesItsInputsIsRecordedFailedAndItsFilesKept) {
+  TempDir dir("runner_refused");
+  const std::string sweep = write_small_sweep(dir.path, "0.05 0.2").string();
+  const fs::path point = small_sweep_point(dir.path, "0.05");
+  fs::create_directories(point);
+  std::ofstream(point / "run.h5") << "earlier run";
+  // As a Slurm task would find it when the point's run.h5 appeared after the submission.
+  const CommandOutput r = command_output(hopperflow_command({"sweep", sweep, "--point", "0.05", "--no-analysis"}));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_TRUE(has(r.out, "exists and is not overwritten")) << r.out;
+  EXPECT_EQ(read_text_file(point / "run.h5"), "earlier run");
+  const auto marker = hf::read_point_marker(point.string());
+  ASSERT_TRUE(marker);
+  EXPECT_EQ(marker->state + " " + marker->step + " " + std::to_string(marker->exit_code), "failed run 2");
+  const CommandOutput st = command_output(hopperflow_command({"sweep", sweep, "--status", "--only", "0.05"}));
+  EXPECT_TRUE(has(st.out, "output.checkpoint_interval = 0.05  failed      run exited 2")) << st.out;
 }
 
 }  // namespace

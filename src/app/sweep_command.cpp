@@ -164,6 +164,9 @@ int hf::app::sweep_main(int argc, char** argv) {
                               hf::point_lock_path(p->out_dir) + " is locked; see --status); wait for it to stop, or "
                               "stop it (Ctrl-C, scancel), before starting it again");
       const hf::Config c = hf::resolve_point_config(plan, *p, sets);
+      // One point (a Slurm task, checked when submitted): its run checks its inputs itself, so
+      // that a refusal is recorded in point.state, where the table job reports it.
+      if (!point.empty()) continue;
       try {
         hf::check_run_inputs(c, resume && fs::exists(fs::path(p->out_dir) / "run.h5"));
       } catch (const std::exception& e) {
