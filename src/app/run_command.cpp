@@ -19,6 +19,7 @@
 #include "io/io_error.hpp"
 #include "in_situ_sampler.hpp"
 #include "sim/run_driver.hpp"
+#include "sweep/slurm_job.hpp"
 
 namespace {
 
@@ -45,6 +46,8 @@ const char* kUsage =
     "SIGINT/SIGTERM: the run (in its fill or its discharge) writes a checkpoint at the current\n"
     "step, closes its files and exits with status 130; --resume continues it bit for bit, as\n"
     "from the checkpoints written every output.checkpoint_interval (fill time in the fill).\n"
+    "Under Slurm, run.log and run.h5's /config name the job: slurm.job_id, slurm.array_job_id,\n"
+    "slurm.array_task_id (a resume adds resume.slurm.*); run.log gets a progress line every 30 s.\n"
     "Exit status 2: bad input (the message names the key, the value and what is accepted;\n"
     "nothing written before is overwritten).\n\n";
 
@@ -136,6 +139,9 @@ int hf::app::run_main(int argc, char** argv) {
     log_file << "---- hopperflow run " << config_path;
     for (const auto& s : sets) log_file << " --set " << s;
     log_file << (resume ? " --resume" : "") << '\n';
+    // Under Slurm: which job and array task ran (or continued) this run, here and in run.h5.
+    const hf::SlurmJob job = hf::slurm_job_from_environment();
+    if (job.in_slurm()) log_file << "slurm: " << job.text() << '\n';
 
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
@@ -144,24 +150,29 @@ int hf::app::run_main(int argc, char** argv) {
     req.resume = resume;
     req.stop = &g_stop;
     req.observers.push_back(&hf::analysis::make_in_situ_sampler);
-    // One progress line per stage (src/app/progress.hpp: in place on a terminal).
-    std::unique_ptr<hf::app::Progress> bar;
+    req.provenance = job.provenance();
+    // One progress line per stage (src/app/progress.hpp: in place on a terminal), and the same
+    // line in run.log every 30 s, where `hopperflow sweep --status` reads how far a run is.
+    std::unique_ptr<hf::app::Progress> bar, logged;
     std::string bar_stage;
-    if (!term.quiet)
-      req.progress = [&](const hf::RunProgress& p) {
-        std::lock_guard lock(term.mu);
-        if (!bar || bar_stage != p.stage) {
-          if (bar) bar->finish();
-          bar = std::make_unique<hf::app::Progress>(p.stage, p.end_time);
-          bar_stage = p.stage;
-        }
-        bar->update(p.time, p.steps, p.grains);
-        term.progress_shown = isatty(STDERR_FILENO);
-      };
+    req.progress = [&](const hf::RunProgress& p) {
+      std::lock_guard lock(term.mu);
+      if (!logged || bar_stage != p.stage) {
+        if (bar) bar->finish();
+        if (logged) logged->finish();
+        if (!term.quiet) bar = std::make_unique<hf::app::Progress>(p.stage, p.end_time);
+        logged = std::make_unique<hf::app::Progress>(p.stage, p.end_time, log_file, false, "progress: ");
+        bar_stage = p.stage;
+      }
+      if (bar) bar->update(p.time, p.steps, p.grains);
+      logged->update(p.time, p.steps, p.grains);
+      term.progress_shown = bar && isatty(STDERR_FILENO);
+    };
     const hf::RunSummary s = hf::run_simulation(req);
     {
       std::lock_guard lock(term.mu);
       if (bar) bar->finish();
+      if (logged) logged->finish();
       term.progress_shown = false;
     }
     if (s.interrupted) return 130;

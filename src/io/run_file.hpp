@@ -79,6 +79,9 @@ class RunFileWriter {
   std::size_t series_rows(const std::string& group) const;
   std::vector<double> series_constant(const std::string& group, const std::string& name) const;
   void append_series(const std::string& group, double time, const std::vector<const float*>& rows);
+  // Appends `value` to the /config attribute `key` (created when missing), space separated:
+  // provenance that grows with each resume, such as the jobs that continued the run.
+  void append_provenance(const std::string& key, const std::string& value);
 
   // Writes buffered records and flushes to disk. Call it before writing a checkpoint so that
   // the run file holds everything up to the checkpoint time.

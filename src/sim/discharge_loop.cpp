@@ -24,7 +24,8 @@ DischargeLoopResult run_discharge_loop(Simulation& sim, std::uint64_t end, const
   std::uint64_t s = first;
   if (observe_start) observe_outputs(s);
   const auto t0 = std::chrono::steady_clock::now();
-  auto last_report = t0;
+  // The first report comes with the first chunk, so that a short or stopped discharge is seen.
+  auto last_report = t0 - std::chrono::seconds(1);
   constexpr std::uint64_t kChunk = 200;  // steps between looks at the stop flag and the clock
   while (s < end) {
     const std::uint64_t next = next_after(s);

@@ -175,7 +175,8 @@ struct Discharge {
 };
 
 Discharge open_discharge(const Config& c, SimulationSettings settings, const Hopper* hopper,
-                         std::optional<RunCheckpoint>& ckpt, StartPacking* start, const std::string& ckpt_path) {
+                         std::optional<RunCheckpoint>& ckpt, StartPacking* start, const std::string& ckpt_path,
+                         const std::map<std::string, std::string>& extra_provenance) {
   const std::string out = c.str("output.file");
   const double dt = c.real("time.dt"), depth = c.real("hopper.removal_depth");
   Discharge d;
@@ -187,6 +188,7 @@ Discharge open_discharge(const Config& c, SimulationSettings settings, const Hop
     d.initial_mass = ckpt->initial_mass;
     d.initial_grains = ckpt->initial_grains;
     d.writer.emplace(RunFileWriter::reopen_for_resume(out, static_cast<double>(ckpt->step) * dt));
+    for (const auto& [k, v] : extra_provenance) d.writer->append_provenance("resume." + k, v);
     log_info("resume: from step " + std::to_string(ckpt->step) + " (t = " + fmt(ckpt->step * dt) + ")");
     return d;
   }
@@ -199,6 +201,7 @@ Discharge open_discharge(const Config& c, SimulationSettings settings, const Hop
   fs::remove(ckpt_path);
   start->provenance["run.initial_grains"] = std::to_string(d.initial_grains);
   start->provenance["run.initial_mass"] = fmt(d.initial_mass);
+  start->provenance.insert(extra_provenance.begin(), extra_provenance.end());
   d.writer.emplace(out, c, start->grains, start->provenance);
   d.sim = make_simulation(std::move(start->grains), settings, "time.dt", dt);
   add_world_walls(*d.sim, c, hopper);
@@ -239,7 +242,7 @@ RunSummary run_simulation(const RunRequest& req) {
   }
 
   // The discharge, watched by its outputs.
-  Discharge d = open_discharge(c, settings, hop, rp.discharge, start ? &*start : nullptr, ckpt_path);
+  Discharge d = open_discharge(c, settings, hop, rp.discharge, start ? &*start : nullptr, ckpt_path, req.provenance);
   sum.initial_grains = d.initial_grains;
   sum.initial_mass = d.initial_mass;
   const double dt = c.real("time.dt");

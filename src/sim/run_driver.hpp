@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,10 @@ struct RunRequest {
   const std::atomic<bool>* stop = nullptr;  // set by SIGINT/SIGTERM: checkpoint and return
   std::function<void(const RunProgress&)> progress;
   std::vector<ObserverFactory> observers;   // after the discharge record and the frames
+  // Extra /config attributes of the run file (e.g. slurm.job_id): written when the run file is
+  // made; a resume adds each value to the attribute "resume.<key>" (one word per resume, in
+  // order). Provenance only: not part of the config a resume must match.
+  std::map<std::string, std::string> provenance;
 };
 
 struct RunSummary {
