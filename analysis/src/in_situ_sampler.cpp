@@ -40,11 +40,11 @@ void frame_of(const Particles& g, const std::vector<std::uint16_t>& coordination
   }
 }
 
-class InSituSampler final : public DischargeObserver {
+class InSituSampler final : public ScheduledObserver<WindowSchedule> {
  public:
-  InSituSampler(const ObserverContext& ctx)
-      : writer_(ctx.writer),
-        window_(ctx.window),
+  explicit InSituSampler(const ObserverContext& ctx)
+      : ScheduledObserver(ctx.window),
+        writer_(ctx.writer),
         dt_(ctx.dt),
         single_(ctx.config.str("output.precision") == "float32"),
         hopper_(HopperGeometry::from_config(ctx.config.values())),
@@ -54,9 +54,6 @@ class InSituSampler final : public DischargeObserver {
     if (ctx.resumed && writer_.has_series(kEulerianGroup))
       points_.emplace(hopper_, settings_, writer_.series_constant(kEulerianGroup, "axis_z").back());
   }
-  std::uint64_t next_step_after(std::uint64_t s) const override { return window_.next_after(s); }
-  bool due_at(std::uint64_t s) const override { return window_.at(s); }
-
   void observe(std::uint64_t step, const Simulation& sim) override {
     frame_of(sim.grains(), sim.coordination(), single_, static_cast<double>(step) * dt_, frame_);
     if (!points_) points_.emplace(hopper_, settings_, axis_top(frame_, hopper_, settings_));
@@ -95,7 +92,6 @@ class InSituSampler final : public DischargeObserver {
   }
 
   RunFileWriter& writer_;
-  WindowSchedule window_;
   double dt_;
   bool single_;
   HopperGeometry hopper_;

@@ -22,4 +22,16 @@ class DischargeObserver {
   virtual void observe(std::uint64_t step, const Simulation& sim) = 0;
 };
 
+// An observer whose steps are those of a schedule (output_schedule.hpp: at(s), next_after(s)).
+template <class Schedule>
+class ScheduledObserver : public DischargeObserver {
+ public:
+  explicit ScheduledObserver(const Schedule& schedule) : schedule_(schedule) {}
+  std::uint64_t next_step_after(std::uint64_t s) const override { return schedule_.next_after(s); }
+  bool due_at(std::uint64_t s) const override { return schedule_.at(s); }
+
+ private:
+  Schedule schedule_;
+};
+
 }  // namespace hf

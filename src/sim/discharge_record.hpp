@@ -6,17 +6,14 @@
 namespace hf {
 
 // /discharge of run.h5: grains and mass passed through the outlet, every output.discharge_interval.
-class DischargeRecord final : public DischargeObserver {
+class DischargeRecord final : public ScheduledObserver<StrideSchedule> {
  public:
   DischargeRecord(RunFileWriter& writer, const StrideSchedule& schedule, double dt)
-      : writer_(writer), schedule_(schedule), dt_(dt) {}
-  std::uint64_t next_step_after(std::uint64_t s) const override { return schedule_.next_after(s); }
-  bool due_at(std::uint64_t s) const override { return schedule_.at(s); }
+      : ScheduledObserver(schedule), writer_(writer), dt_(dt) {}
   void observe(std::uint64_t step, const Simulation& sim) override;
 
  private:
   RunFileWriter& writer_;
-  StrideSchedule schedule_;
   double dt_;
 };
 

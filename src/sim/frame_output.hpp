@@ -6,17 +6,14 @@
 namespace hf {
 
 // The frames of run.h5 (positions, velocities, spins, coordination of every grain alive).
-class FrameOutput final : public DischargeObserver {
+class FrameOutput final : public ScheduledObserver<FrameSchedule> {
  public:
   FrameOutput(RunFileWriter& writer, const FrameSchedule& schedule, double dt)
-      : writer_(writer), schedule_(schedule), dt_(dt) {}
-  std::uint64_t next_step_after(std::uint64_t s) const override { return schedule_.next_after(s); }
-  bool due_at(std::uint64_t s) const override { return schedule_.at(s); }
+      : ScheduledObserver(schedule), writer_(writer), dt_(dt) {}
   void observe(std::uint64_t step, const Simulation& sim) override;
 
  private:
   RunFileWriter& writer_;
-  FrameSchedule schedule_;
   double dt_;
 };
 
