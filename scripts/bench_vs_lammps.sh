@@ -24,7 +24,7 @@ for r in $(seq "$repeats"); do
   lammps_rates+=("$(python3 -c "print($n0 * $steps / $t)")")
   build/hopperflow run configs/reference.ini --quiet --out "$work/hf_$r" \
     --set sample.source="$peer/flowing_50k.csv" --set hopper.height=100 --set time.duration="$duration" \
-    --set output.window_start=0 --set output.window_end=0 --set run.threads=2 > "$work/hf_$r.out" 2>&1
+    --set output.window_start=0 --set output.window_end=0 --set output.eulerian=off --set run.threads=2 > "$work/hf_$r.out" 2>&1
   t=$(grep -m1 -o "discharge: [0-9]* steps in [0-9.e+]* s" "$work/hf_$r/run.log" | awk '{print $5}')
   hf_rates+=("$(python3 -c "print($n0 * $steps / $t)")")
   echo "repeat $r: LAMMPS ${lammps_rates[-1]}  hopperflow ${hf_rates[-1]}  grain-steps/s"

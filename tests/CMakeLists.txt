@@ -23,7 +23,7 @@ foreach(src ${HOPPERFLOW_TEST_SOURCES})
   target_link_libraries(${name} PRIVATE hopperflow_lib hopperflow_analysis GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     HOPPERFLOW_BINARY="$<TARGET_FILE:hopperflow>" HOPPERFLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  add_dependencies(${name} hopperflow)
+  add_dependencies(${name} hopperflow hopperflow_frame_to_packing)
   if(name MATCHES "^slurm_")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED slurm_cluster
       RESOURCE_LOCK slurm_cluster ENVIRONMENT "SLURM_CONF=${HOPPERFLOW_TEST_SLURM_DIR}/slurm.conf")

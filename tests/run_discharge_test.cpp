@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 
 TEST(RunDischarge, MassPassedPlusMassInsideIsTheInitialMassAtEveryRecord) {
   TempDir dir("mass");
-  const std::size_t n = write_packing(dir.path / "grains.csv");
+  const std::size_t n = write_tiny_hopper_grains(dir.path / "grains.csv");
   write_config(dir.path / "run.ini", dir.path / "grains.csv", 1.0);
   ASSERT_EQ(run_binary({"run", (dir.path / "run.ini").string(), "--out", (dir.path / "out").string()}), 0);
   RunFileReader r((dir.path / "out" / "run.h5").string());
@@ -61,7 +61,7 @@ TEST(RunDischarge, MassPassedPlusMassInsideIsTheInitialMassAtEveryRecord) {
 
 TEST(RunDischarge, RunKilledBetweenCheckpointsThenResumedGivesTheSameFramesBitwise) {
   TempDir dir("resume");
-  write_packing(dir.path / "grains.csv");
+  write_tiny_hopper_grains(dir.path / "grains.csv");
   const double duration = 1.5, dt = 1e-4;
   write_config(dir.path / "run.ini", dir.path / "grains.csv", duration);
   const std::string ini = (dir.path / "run.ini").string();
@@ -107,7 +107,7 @@ TEST(RunDischarge, RunKilledBetweenCheckpointsThenResumedGivesTheSameFramesBitwi
 // sent just after the first, lands at a step none is scheduled at.
 TEST(RunDischarge, RunStoppedBySigintAtAnUnscheduledStepThenResumedGivesTheSameFramesBitwise) {
   TempDir dir("sigint");
-  write_packing(dir.path / "grains.csv");
+  write_tiny_hopper_grains(dir.path / "grains.csv");
   const double duration = 1.5, dt = 1e-4, checkpoint_interval = 0.7;
   write_config(dir.path / "run.ini", dir.path / "grains.csv", duration, checkpoint_interval);
   const std::string ini = (dir.path / "run.ini").string();

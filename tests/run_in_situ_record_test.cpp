@@ -54,7 +54,7 @@ struct InSituRun {
   std::string ini;
   // Window 0.2 .. 0.4 sampled every 0.01; a checkpoint at 0.3 only (inside the window, before the end).
   explicit InSituRun(const std::string& frames) {
-    write_packing(dir.path / "grains.csv");
+    write_tiny_hopper_grains(dir.path / "grains.csv");
     ini = (dir.path / "run.ini").string();
     write_config(ini, dir.path / "grains.csv", 0.45, 0.3, "eulerian = on\nwindow_frames = " + frames + "\n");
   }

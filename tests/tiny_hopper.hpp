@@ -10,7 +10,7 @@
 
 // A loose lattice of grains (diameters 0.8 .. 1.0, deterministic) inside a cone of
 // outlet diameter 4, wall 60 degrees, up to z = 7: written as a sample.source CSV.
-inline std::size_t write_packing(const std::filesystem::path& csv) {
+inline std::size_t write_tiny_hopper_grains(const std::filesystem::path& csv) {
   std::ofstream out(csv);
   out << "x,y,z,vx,vy,vz,wx,wy,wz,diameter\n" << std::setprecision(17);
   const double cot = 1 / std::tan(60 * std::numbers::pi / 180);

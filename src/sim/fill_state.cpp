@@ -48,15 +48,20 @@ std::string fill_state_path(const Config& c) {
 
 void write_fill_state(const std::string& path, const std::string& key, const FillResult& fill,
                       const std::map<std::string, std::string>& info, double density) {
+  std::map<std::string, std::string> attrs = info;
+  attrs["fill.key"] = key;
+  write_packing(path, fill.grains, attrs, density);
+}
+
+void write_packing(const std::string& path, const Particles& p, const std::map<std::string, std::string>& info,
+                   double density) {
   h5::quiet();
   const std::string tmp = path + ".tmp";
   {
     h5::Id file(h5::check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), tmp, "creating"), H5Fclose);
-    h5::write_string_attr(file, "fill.key", key, tmp);
     h5::write_double_attr(file, "density", density, tmp);
     for (const auto& [k, v] : info) h5::write_string_attr(file, k, v, tmp);
     h5::Id g = h5::create_group(file, "grains", tmp);
-    const Particles& p = fill.grains;
     std::vector<double> d(p.size());
     for (std::size_t k = 0; k < p.size(); ++k) d[k] = 2 * p.radius[k];
     h5::write_dataset(g, "diameter", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, d.size(), 0, d.data(), tmp);

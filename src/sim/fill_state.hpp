@@ -28,6 +28,10 @@ struct FillState {
 // Written to a temporary file then renamed over `path`. Throws IoError.
 void write_fill_state(const std::string& path, const std::string& key, const FillResult& fill,
                       const std::map<std::string, std::string>& info, double density);
+// A packing file of the same layout from any grains (in their slot order), e.g. the state of a
+// run's frame (analysis/tools/frame_to_packing.cpp); `info` becomes root attributes.
+void write_packing(const std::string& path, const Particles& grains, const std::map<std::string, std::string>& info,
+                   double density);
 // The state when `path` exists and its key matches; nullopt when absent or keyed otherwise.
 std::optional<FillState> read_fill_state(const std::string& path, const std::string& key, double density);
 // Any such file, whatever its key (a packing shipped or made by another config, given as
