@@ -18,6 +18,7 @@
 #include "sweep/sweep_point.hpp"
 #include "sweep/sweep_status.hpp"
 #include "sweep/sweep_table.hpp"
+#include "sweep_results.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -36,6 +37,26 @@ std::vector<std::string> joined_sbatch_args(int argc, char** argv) {
       args.push_back(arg);
   }
   return args;
+}
+
+}  // namespace
+
+namespace {
+
+// The series' table (analysis/src/sweep_results.hpp) from the points that have an analysis.
+void write_results(const std::string& sweep_file, const hf::SweepPlan& plan, const std::vector<const hf::SweepPoint*>& points) {
+  std::vector<hf::analysis::SeriesPoint> rows;
+  for (const auto* p : points) rows.push_back({p->value, p->out_dir});
+  std::vector<std::string> missing;
+  const std::size_t n = hf::analysis::write_series_table(fs::path(sweep_file).stem().string(), plan.key, rows,
+                                                         plan.out_root, &missing);
+  std::cout << "table: " << (fs::path(plan.out_root) / "table.csv").string() << " and table.h5, " << n << " points";
+  if (!missing.empty()) {
+    std::cout << " (no analysis yet:";
+    for (const auto& v : missing) std::cout << ' ' << v;
+    std::cout << ')';
+  }
+  std::cout << '\n';
 }
 
 }  // namespace
@@ -146,7 +167,11 @@ int hf::app::sweep_main(int argc, char** argv) {
     std::cout << "sweep " << plan.key << " in " << plan.out_root << ":\n" << hf::status_table(plan, selected, statuses);
     return 0;
   }
-  if (table_only) return hf::write_sweep_table(plan, selected, {skip_analysis, dry_run}, std::cout) ? 1 : 0;
+  if (table_only) {
+    const int problems = hf::write_sweep_table(plan, selected, {skip_analysis, dry_run}, std::cout);
+    if (!skip_analysis && !dry_run) write_results(sweep_file, plan, selected);
+    return problems ? 1 : 0;
+  }
 
   // Every point that will run, with the common --set values (and on Slurm the threads of its
   // allocation), is checked as its run will check it (config, then the run's own input checks)
@@ -216,6 +241,7 @@ int hf::app::sweep_main(int argc, char** argv) {
     if (hf::stop_requested()) break;
   }
   const int problems = hf::write_sweep_table(plan, selected, {skip_analysis, dry_run, !hf::stop_requested()}, std::cout);
+  if (!skip_analysis && !dry_run) write_results(sweep_file, plan, selected);
   if (hf::stop_requested()) return 130;
   return problems ? 1 : 0;
 }

@@ -1,0 +1,153 @@
+#include "sweep_results.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+
+#include "hdf5_util.hpp"
+
+namespace hf::analysis {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Row {
+  std::string value;
+  std::map<std::string, std::string> summary, config, settings, provenance;
+  double wall_seconds = 0;
+};
+
+bool is_number(const std::string& s, double& v) {
+  try {
+    std::size_t used = 0;
+    v = std::stod(s, &used);
+    return used == s.size();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::map<std::string, std::string> group_attributes(hid_t file, const std::string& group) {
+  if (!link_exists(file, group)) return {};
+  H5Id g = open_group(file, group);
+  return read_attributes_as_text(g);
+}
+
+}  // namespace
+
+double run_wall_seconds(const std::string& run_log) {
+  std::ifstream in(run_log);
+  const std::regex discharge(R"(discharge: \d+ steps in ([0-9.eE+-]+) s)"), fill(R"(fill: settled .*steps, ([0-9.eE+-]+) s\))");
+  double total = 0;
+  std::string line;
+  std::smatch m;
+  while (std::getline(in, line))
+    if (std::regex_search(line, m, discharge) || std::regex_search(line, m, fill)) total += std::stod(m[1]);
+  return total;
+}
+
+std::size_t write_series_table(const std::string& series, const std::string& key, const std::vector<SeriesPoint>& points,
+                               const std::string& out_dir, std::vector<std::string>* missing) {
+  std::vector<Row> rows;
+  for (const auto& p : points) {
+    const fs::path analysis = fs::path(p.dir) / "analysis.h5";
+    if (!fs::exists(analysis)) {
+      if (missing) missing->push_back(p.value);
+      continue;
+    }
+    const H5Id file = open_file_read(analysis.string());
+    Row r;
+    r.value = p.value;
+    r.summary = group_attributes(file, "/summary");
+    r.config = group_attributes(file, "/config");
+    r.settings = group_attributes(file, "/settings");
+    r.provenance = group_attributes(file, "/provenance");
+    r.wall_seconds = run_wall_seconds((fs::path(p.dir) / "run.log").string());
+    rows.push_back(std::move(r));
+  }
+  // Columns: every summary key any row has; numeric where every present value is a number.
+  std::set<std::string> names;
+  for (const auto& r : rows)
+    for (const auto& [k, v] : r.summary) names.insert(k);
+  std::map<std::string, bool> numeric;
+  for (const auto& n : names) {
+    bool all = true;
+    for (const auto& r : rows) {
+      double v;
+      auto it = r.summary.find(n);
+      if (it != r.summary.end() && !is_number(it->second, v)) all = false;
+    }
+    numeric[n] = all;
+  }
+  auto regime = [](const Row& r) {
+    auto it = r.summary.find("period_velocity_status");
+    return it != r.summary.end() && it->second == "periodic" ? "periodic" : "aperiodic";
+  };
+
+  fs::create_directories(out_dir);
+  {
+    std::ofstream csv(fs::path(out_dir) / "table.csv");
+    csv << "series,key,value,regime,wall_seconds";
+    for (const auto& n : names) csv << ',' << csv_field(n);
+    csv << '\n';
+    for (const auto& r : rows) {
+      csv << csv_field(series) << ',' << csv_field(key) << ',' << csv_field(r.value) << ',' << regime(r) << ','
+          << r.wall_seconds;
+      for (const auto& n : names) {
+        auto it = r.summary.find(n);
+        csv << ',' << (it == r.summary.end() ? "" : csv_field(it->second));
+      }
+      csv << '\n';
+    }
+    if (!csv) throw FileError(out_dir + "/table.csv: cannot be written");
+  }
+  const H5Id file = create_file((fs::path(out_dir) / "table.h5").string());
+  write_string_attribute(file, "series", series);
+  write_string_attribute(file, "key", key);
+  write_string_attribute(file, "regime_rule", "periodic when the analysis' period_velocity_status is periodic");
+  {
+    H5Id cols = create_group(file, "/columns");
+    std::vector<double> value(rows.size()), periodic(rows.size()), wall(rows.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (!is_number(rows[i].value, value[i])) value[i] = NAN;
+      periodic[i] = std::string(regime(rows[i])) == "periodic";
+      wall[i] = rows[i].wall_seconds;
+    }
+    write_doubles(cols, "value", value, {rows.size()});
+    write_doubles(cols, "periodic", periodic, {rows.size()});
+    write_doubles(cols, "wall_seconds", wall, {rows.size()});
+    for (const auto& n : names) {
+      if (!numeric[n]) continue;
+      std::vector<double> c(rows.size(), NAN);
+      for (std::size_t i = 0; i < rows.size(); ++i) {
+        auto it = rows[i].summary.find(n);
+        if (it != rows[i].summary.end()) is_number(it->second, c[i]);
+      }
+      write_doubles(cols, n, c, {rows.size()});
+    }
+  }
+  H5Id pts = create_group(file, "/points");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    H5Id g = create_group(pts, std::to_string(i));
+    write_string_attribute(g, "value", rows[i].value);
+    write_string_attribute(g, "regime", regime(rows[i]));
+    for (const auto& [k, v] : rows[i].summary)
+      if (!numeric[k]) write_string_attribute(g, "summary." + k, v);
+    for (const auto& [prefix, m] : {std::pair{"config.", &rows[i].config}, {"settings.", &rows[i].settings},
+                                     {"provenance.", &rows[i].provenance}})
+      for (const auto& [k, v] : *m) write_string_attribute(g, prefix + k, v);
+  }
+  return rows.size();
+}
+
+}  // namespace hf::analysis

@@ -1,0 +1,28 @@
+#pragma once
+// The result of a parametric series as a table, not a folder of runs: one row per finished point
+// (series, varied key and value, its regime, every /summary number and text of its analysis.h5,
+// the wall time of its run), written as OUT/table.csv and OUT/table.h5. table.h5 holds the same
+// columns (/columns/<name>: float64 [n_points], text columns as string datasets' attributes of
+// /points/<row>) and, per point, the full provenance: /points/<row> carries the run's /config,
+// the analysis /settings and /provenance as attributes (config.*, settings.*, provenance.*).
+// The regime is the analysis' own significance test at the probe ("periodic" when
+// period_velocity_status is periodic, else "aperiodic"), not a threshold of the plotting script.
+#include <string>
+#include <vector>
+
+namespace hf::analysis {
+
+struct SeriesPoint {
+  std::string value;  // the varied key's value, as the sweep file gives it
+  std::string dir;    // the point's folder: analysis.h5, run.log
+};
+
+// Returns the number of rows written (points without analysis.h5 are left out and named on
+// `missing`). Throws FileError when an analysis.h5 cannot be read.
+std::size_t write_series_table(const std::string& series, const std::string& key, const std::vector<SeriesPoint>& points,
+                               const std::string& out_dir, std::vector<std::string>* missing = nullptr);
+
+// Wall time of a point's run from its run.log: every invocation's fill and discharge seconds.
+double run_wall_seconds(const std::string& run_log);
+
+}  // namespace hf::analysis
