@@ -15,10 +15,14 @@ namespace po = boost::program_options;
 int main(int argc, char** argv) {
   std::string run_path, out;
   double time = NAN;
+  bool allow_single = false;
   po::options_description opts("usage: hopperflow_frame_to_packing RUN.h5 --time T --out PACKING.h5\n\noptions");
   opts.add_options()("help,h", "show this help")("time", po::value(&time)->required(),
                                                   "time of the frame (time units after the opening; the frame within 1e-9)")(
-      "out", po::value(&out)->required(), "packing file to write (refused if it exists)");
+      "out", po::value(&out)->required(), "packing file to write (refused if it exists)")(
+      "allow-float32", po::bool_switch(&allow_single),
+      "accept a float32 frame (positions rounded to 6e-8 relative, ~4e-6 D at z = 64: a small perturbation of "
+      "the overlaps at the restart, next to the springs that restart from zero anyway)");
   po::options_description all;
   all.add(opts).add_options()("run", po::value(&run_path)->required());
   po::positional_options_description pos;
@@ -36,9 +40,9 @@ int main(int argc, char** argv) {
     const auto config = run.config();
     for (const auto& f : run.frames()) {
       if (std::abs(f.time - time) > 1e-9) continue;
-      if (f.float_bytes != 8)
+      if (f.float_bytes != 8 && !allow_single)
         throw std::runtime_error(run_path + ": the frame at t = " + std::to_string(f.time) +
-                                 " is float32; a packing needs the exact state (output.precision = float64)");
+                                 " is float32, not the exact state (output.precision = float64); --allow-float32 takes it as it is");
       const hf::RunFileReader::Frame frame = run.frame(f.index);
       const double density = std::stod(config.at("sample.density"));
       hf::Particles grains;
@@ -46,6 +50,7 @@ int main(int argc, char** argv) {
         grains.add(frame.position[k], frame.diameter[k], density, frame.velocity[k], frame.angular_velocity[k]);
       std::map<std::string, std::string> info = {{"origin.run", run_path},
                                                  {"origin.time", std::to_string(f.time)},
+                                                 {"origin.precision", f.float_bytes == 8 ? "float64" : "float32"},
                                                  {"origin.version", config.count("version") ? config.at("version") : ""}};
       for (const auto& [k, v] : config) info["origin.config." + k] = v;
       hf::write_packing(out, grains, info, density);
