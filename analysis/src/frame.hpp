@@ -1,8 +1,13 @@
 #pragma once
 #include <cstdint>
+#include <numbers>
 #include <vector>
 
 namespace hf::analysis {
+
+// pi d^3 / 6: every reader of grains (frames, in-situ) computes it this way, so that both give the
+// same bits.
+inline double grain_volume(double diameter) { return std::numbers::pi / 6 * diameter * diameter * diameter; }
 
 // One output frame's grains as structure of arrays (the analysis only needs these fields).
 struct Frame {

@@ -3,7 +3,6 @@
 #include <omp.h>
 
 #include <limits>
-#include <numbers>
 #include <optional>
 
 #include "core/version.hpp"
@@ -34,8 +33,7 @@ void frame_of(const Particles& g, const std::vector<std::uint16_t>& coordination
     f.vy[r] = round(g.velocity[slot].y());
     f.vz[r] = round(g.velocity[slot].z());
     f.coordination[r] = coordination.size() == g.size() ? coordination[slot] : 0.0;
-    const double d = 2.0 * g.radius[slot];
-    f.volume[r] = std::numbers::pi / 6 * d * d * d;
+    f.volume[r] = grain_volume(2.0 * g.radius[slot]);
     ++r;
   }
 }
@@ -58,10 +56,7 @@ class InSituSampler final : public ScheduledObserver<WindowSchedule> {
     frame_of(sim.grains(), sim.coordination(), single_, static_cast<double>(step) * dt_, frame_);
     if (!points_) points_.emplace(hopper_, settings_, axis_top(frame_, hopper_, settings_));
     if (!writer_.has_series(kEulerianGroup)) writer_.create_series(layout());
-    load_frame(sampler_, frame_, *points_, settings_, fields_);
-#pragma omp parallel
-    sample_points(sampler_, *points_, fields_);
-    sample_axis_solid_fraction(sampler_, *points_, settings_.axis_spacing, fields_);
+    sample_frame(sampler_, frame_, *points_, settings_, fields_);
     std::vector<const float*> rows{&fields_.surface};
     for (const auto& a : fields_.axis) rows.push_back(a.data());
     for (const auto& p : fields_.plane) rows.push_back(p.data());

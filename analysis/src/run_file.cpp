@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "core/log.hpp"
 
@@ -50,7 +49,7 @@ double RunFile::config_real(const std::string& key, double fallback) const {
 
 double RunFile::total_grain_mass() const {
   double m = 0;
-  for (double d : diameters_) m += std::numbers::pi / 6 * d * d * d;
+  for (double d : diameters_) m += grain_volume(d);
   return m;
 }
 
@@ -102,8 +101,7 @@ Frame RunFile::read_frame(std::size_t index) const {
     if (id >= diameters_.size())
       throw FileError(path_ + ": frame " + info.name + " holds grain id " + std::to_string(id) +
                       " beyond /grains/diameter (" + std::to_string(diameters_.size()) + " grains)");
-    const double d = diameters_[id];
-    f.volume[i] = std::numbers::pi / 6 * d * d * d;
+    f.volume[i] = grain_volume(diameters_[id]);
   }
   return f;
 }

@@ -382,11 +382,6 @@ void RunFileWriter::create_series(const SeriesLayout& layout) {
 
 bool RunFileWriter::has_series(const std::string& group) const { return s_->series.count(group) > 0; }
 
-std::size_t RunFileWriter::series_rows(const std::string& group) const {
-  auto it = s_->series.find(group);
-  return it == s_->series.end() ? 0 : it->second.rows();
-}
-
 std::vector<double> RunFileWriter::series_constant(const std::string& group, const std::string& name) const {
   auto it = s_->series.find(group);
   if (it == s_->series.end()) throw IoError(s_->path + ": no time-series group " + group);

@@ -76,7 +76,6 @@ class RunFileWriter {
   // one row appended per record, flushed with the file, truncated on resume with the frames.
   void create_series(const SeriesLayout& layout);
   bool has_series(const std::string& group) const;  // created, or found by reopen_for_resume
-  std::size_t series_rows(const std::string& group) const;
   std::vector<double> series_constant(const std::string& group, const std::string& name) const;
   void append_series(const std::string& group, double time, const std::vector<const float*>& rows);
   // Appends `value` to the /config attribute `key` (created when missing), space separated:

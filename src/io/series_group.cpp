@@ -50,23 +50,21 @@ h5::Id create_rows(hid_t parent, const std::string& leaf, hid_t type, const std:
                 H5Dclose);
 }
 
-hsize_t rows_of(hid_t ds, const std::string& path) {
+std::vector<hsize_t> dims_of(hid_t ds, const std::string& path) {
   h5::Id space(h5::check(H5Dget_space(ds), path, "dataspace"), H5Sclose);
   std::vector<hsize_t> dims(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space)));
   H5Sget_simple_extent_dims(space, dims.data(), nullptr);
-  return dims.empty() ? 0 : dims[0];
+  return dims;
 }
-
+hsize_t rows_of(hid_t ds, const std::string& path) { return dims_of(ds, path).at(0); }
 std::vector<hsize_t> row_shape_of(hid_t ds, const std::string& path) {
-  h5::Id space(h5::check(H5Dget_space(ds), path, "dataspace"), H5Sclose);
-  std::vector<hsize_t> dims(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space)));
-  H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+  const auto dims = dims_of(ds, path);
   return std::vector<hsize_t>(dims.begin() + 1, dims.end());
 }
 
 void set_rows(hid_t ds, hsize_t rows, const std::string& path) {
-  std::vector<hsize_t> dims{rows};
-  for (hsize_t s : row_shape_of(ds, path)) dims.push_back(s);
+  std::vector<hsize_t> dims = dims_of(ds, path);
+  dims.at(0) = rows;
   if (H5Dset_extent(ds, dims.data()) < 0) h5::fail(path, "resizing a time-series dataset");
 }
 

@@ -39,9 +39,7 @@ class SeriesGroup {
   void truncate_after(double time);
   // rows[k]: the row of the k-th field, as many floats as its shape holds.
   void append(double time, const std::vector<const float*>& rows);
-  std::size_t rows() const { return len_; }
   std::vector<double> constant(const std::string& name) const;  // a constant dataset, by relative path
-  const std::string& name() const { return group_; }
 
  private:
   std::string path_, group_;

@@ -19,7 +19,6 @@ class CheckpointOutput final : public DischargeObserver {
   std::uint64_t next_step_after(std::uint64_t s) const override;
   bool due_at(std::uint64_t s) const override { return s > 0 && s % stride_ == 0 && s < end_; }
   void observe(std::uint64_t step, const Simulation& sim) override;
-  const std::string& path() const { return path_; }
 
  private:
   RunFileWriter& writer_;

@@ -75,8 +75,13 @@ void write_packing(const std::string& path, const Particles& p, const std::map<s
 
 std::optional<FillState> read_fill_state(const std::string& path, const std::string& key, double density) {
   if (!std::filesystem::exists(path)) return std::nullopt;
+  {
+    // The key before the grains: a packing of another config is not read at all.
+    h5::quiet();
+    h5::Id file(h5::check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), path, "opening"), H5Fclose);
+    if (h5::read_all_string_attrs(file, path)["fill.key"] != key) return std::nullopt;
+  }
   FillState s = read_packing(path, density);
-  if (s.info["fill.key"] != key) return std::nullopt;
   s.info.erase("fill.key");
   return s;
 }

@@ -7,7 +7,9 @@
 
 namespace hf {
 
+namespace {
 bool is_packing_file(const std::string& path) { return std::filesystem::path(path).extension() == ".h5"; }
+}  // namespace
 
 GrainSource read_grain_source(const std::string& path, double density) {
   GrainSource s;

@@ -17,7 +17,6 @@ struct GrainSource {
   std::map<std::string, std::string> info;
 };
 
-bool is_packing_file(const std::string& path);
 GrainSource read_grain_source(const std::string& path, double density);
 
 }  // namespace hf
