@@ -24,6 +24,9 @@ foreach(src ${HOPPERFLOW_TEST_SOURCES})
   target_compile_definitions(${name} PRIVATE
     HOPPERFLOW_BINARY="$<TARGET_FILE:hopperflow>" HOPPERFLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   add_dependencies(${name} hopperflow hopperflow_frame_to_packing)
+  if(name STREQUAL "progress_test")  # the progress line belongs to the executable, not the library
+    target_sources(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src/app/progress.cpp)
+  endif()
   if(name MATCHES "^slurm_")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED slurm_cluster
       RESOURCE_LOCK slurm_cluster ENVIRONMENT "SLURM_CONF=${HOPPERFLOW_TEST_SLURM_DIR}/slurm.conf")

@@ -43,7 +43,8 @@ std::string Progress::line(double sim_time, std::uint64_t steps, std::size_t gra
   char rate[32] = "--";
   if (measured) std::snprintf(rate, sizeof rate, "%.0f", steps / wall);
   // ETA from the simulated-time rate so far: the step count of a stage is not known ahead.
-  const double eta = measured && sim_time > 0 ? (total_ - sim_time) * wall / sim_time : NAN;
+  const double simulated = sim_time - start_sim_;
+  const double eta = measured && simulated > 0 ? (total_ - sim_time) * wall / simulated : NAN;
   char buf[256];
   std::snprintf(buf, sizeof buf, "%s  t = %.4g / %.4g (%3.0f%%)  %s steps/s  %zu grains  ETA %s", stage_.c_str(),
                 sim_time, total_, total_ > 0 ? 100.0 * std::min(1.0, std::max(0.0, sim_time / total_)) : 100.0, rate,
@@ -64,6 +65,8 @@ void Progress::draw(double wall) {
 }
 
 void Progress::update(double sim_time, std::uint64_t steps_done, std::size_t grains_left) {
+  if (!started_) start_sim_ = sim_time;
+  started_ = true;
   sim_ = sim_time;
   steps_ = steps_done;
   grains_ = grains_left;

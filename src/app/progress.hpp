@@ -23,7 +23,9 @@ class Progress {
   void update(double sim_time, std::uint64_t steps_done, std::size_t grains_left);
   void finish();  // final line (with a newline on a terminal); idempotent
 
-  // The text of the line for the given state and wall-clock seconds since the start.
+  // The text of the line for the given state and wall-clock seconds since the start. The rate
+  // and ETA count from the simulated time of the first update, so that a resumed stage (which
+  // starts at its checkpoint's time, not at 0) gets its ETA from what this process simulated.
   std::string line(double sim_time, std::uint64_t steps_done, std::size_t grains_left, double wall_seconds) const;
 
  private:
@@ -35,7 +37,8 @@ class Progress {
   Clock::time_point start_, last_draw_;
   bool drawn_ = false, finished_ = false;
   std::size_t last_width_ = 0;
-  double sim_ = 0;
+  double sim_ = 0, start_sim_ = 0;
+  bool started_ = false;
   std::uint64_t steps_ = 0;
   std::size_t grains_ = 0;
   void draw(double wall_seconds);
