@@ -6,6 +6,7 @@
 
 #include "core/version.hpp"
 #include "hdf5_util.hpp"
+#include "json_text.hpp"
 
 namespace hf::analysis {
 namespace {
@@ -23,35 +24,6 @@ H5Id parent_group(hid_t file, const std::string& path, std::string& leaf) {
     if (!link_exists(file, partial)) create_group(file, partial);
   }
   return open_group(file, partial.empty() ? "/" : partial);
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
-
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
 }
 
 std::string json_object(const std::map<std::string, std::string>& m, const std::string& indent) {

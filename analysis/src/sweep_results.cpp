@@ -14,12 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Row {
-  std::string value;
-  std::map<std::string, std::string> summary, config, settings, provenance;
-  double wall_seconds = 0;
-};
-
 bool is_number(const std::string& s, double& v) {
   try {
     std::size_t used = 0;
@@ -45,6 +39,11 @@ std::map<std::string, std::string> group_attributes(hid_t file, const std::strin
 
 }  // namespace
 
+std::string TableRow::regime() const {
+  auto it = summary.find("period_velocity_status");
+  return it != summary.end() && it->second == "periodic" ? "periodic" : "aperiodic";
+}
+
 double run_wall_seconds(const std::string& run_log) {
   std::ifstream in(run_log);
   const std::regex discharge(R"(discharge: \d+ steps in ([0-9.eE+-]+) s)"), fill(R"(fill: settled .*steps, ([0-9.eE+-]+) s\))");
@@ -56,9 +55,9 @@ double run_wall_seconds(const std::string& run_log) {
   return total;
 }
 
-std::size_t write_series_table(const std::string& series, const std::string& key, const std::vector<SeriesPoint>& points,
-                               const std::string& out_dir, std::vector<std::string>* missing) {
-  std::vector<Row> rows;
+std::vector<TableRow> read_series_rows(const std::string& series, const std::string& key,
+                                       const std::vector<SeriesPoint>& points, std::vector<std::string>* missing) {
+  std::vector<TableRow> rows;
   for (const auto& p : points) {
     const fs::path analysis = fs::path(p.dir) / "analysis.h5";
     if (!fs::exists(analysis)) {
@@ -66,7 +65,9 @@ std::size_t write_series_table(const std::string& series, const std::string& key
       continue;
     }
     const H5Id file = open_file_read(analysis.string());
-    Row r;
+    TableRow r;
+    r.series = series;
+    r.key = key;
     r.value = p.value;
     r.summary = group_attributes(file, "/summary");
     r.config = group_attributes(file, "/config");
@@ -75,6 +76,10 @@ std::size_t write_series_table(const std::string& series, const std::string& key
     r.wall_seconds = run_wall_seconds((fs::path(p.dir) / "run.log").string());
     rows.push_back(std::move(r));
   }
+  return rows;
+}
+
+H5Id write_table_files(const std::vector<TableRow>& rows, const std::string& out_dir, const std::string& stem) {
   // Columns: every summary key any row has; numeric where every present value is a number.
   std::set<std::string> names;
   for (const auto& r : rows)
@@ -89,19 +94,15 @@ std::size_t write_series_table(const std::string& series, const std::string& key
     }
     numeric[n] = all;
   }
-  auto regime = [](const Row& r) {
-    auto it = r.summary.find("period_velocity_status");
-    return it != r.summary.end() && it->second == "periodic" ? "periodic" : "aperiodic";
-  };
 
   fs::create_directories(out_dir);
   {
-    std::ofstream csv(fs::path(out_dir) / "table.csv");
+    std::ofstream csv(fs::path(out_dir) / (stem + ".csv"));
     csv << "series,key,value,regime,wall_seconds";
     for (const auto& n : names) csv << ',' << csv_field(n);
     csv << '\n';
     for (const auto& r : rows) {
-      csv << csv_field(series) << ',' << csv_field(key) << ',' << csv_field(r.value) << ',' << regime(r) << ','
+      csv << csv_field(r.series) << ',' << csv_field(r.key) << ',' << csv_field(r.value) << ',' << r.regime() << ','
           << r.wall_seconds;
       for (const auto& n : names) {
         auto it = r.summary.find(n);
@@ -109,18 +110,16 @@ std::size_t write_series_table(const std::string& series, const std::string& key
       }
       csv << '\n';
     }
-    if (!csv) throw FileError(out_dir + "/table.csv: cannot be written");
+    if (!csv) throw FileError(out_dir + "/" + stem + ".csv: cannot be written");
   }
-  const H5Id file = create_file((fs::path(out_dir) / "table.h5").string());
-  write_string_attribute(file, "series", series);
-  write_string_attribute(file, "key", key);
+  H5Id file = create_file((fs::path(out_dir) / (stem + ".h5")).string());
   write_string_attribute(file, "regime_rule", "periodic when the analysis' period_velocity_status is periodic");
   {
     H5Id cols = create_group(file, "/columns");
     std::vector<double> value(rows.size()), periodic(rows.size()), wall(rows.size());
     for (std::size_t i = 0; i < rows.size(); ++i) {
       if (!is_number(rows[i].value, value[i])) value[i] = NAN;
-      periodic[i] = std::string(regime(rows[i])) == "periodic";
+      periodic[i] = rows[i].regime() == "periodic";
       wall[i] = rows[i].wall_seconds;
     }
     write_doubles(cols, "value", value, {rows.size()});
@@ -139,14 +138,25 @@ std::size_t write_series_table(const std::string& series, const std::string& key
   H5Id pts = create_group(file, "/points");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     H5Id g = create_group(pts, std::to_string(i));
+    write_string_attribute(g, "series", rows[i].series);
+    write_string_attribute(g, "key", rows[i].key);
     write_string_attribute(g, "value", rows[i].value);
-    write_string_attribute(g, "regime", regime(rows[i]));
+    write_string_attribute(g, "regime", rows[i].regime());
     for (const auto& [k, v] : rows[i].summary)
       if (!numeric[k]) write_string_attribute(g, "summary." + k, v);
     for (const auto& [prefix, m] : {std::pair{"config.", &rows[i].config}, {"settings.", &rows[i].settings},
                                      {"provenance.", &rows[i].provenance}})
       for (const auto& [k, v] : *m) write_string_attribute(g, prefix + k, v);
   }
+  return file;
+}
+
+std::size_t write_series_table(const std::string& series, const std::string& key, const std::vector<SeriesPoint>& points,
+                               const std::string& out_dir, std::vector<std::string>* missing) {
+  const std::vector<TableRow> rows = read_series_rows(series, key, points, missing);
+  const H5Id file = write_table_files(rows, out_dir, "table");
+  write_string_attribute(file, "series", series);
+  write_string_attribute(file, "key", key);
   return rows.size();
 }
 

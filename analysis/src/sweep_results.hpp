@@ -7,8 +7,11 @@
 // the analysis /settings and /provenance as attributes (config.*, settings.*, provenance.*).
 // The regime is the analysis' own significance test at the probe ("periodic" when
 // period_velocity_status is periodic, else "aperiodic"), not a threshold of the plotting script.
+#include <map>
 #include <string>
 #include <vector>
+
+#include "hdf5_util.hpp"
 
 namespace hf::analysis {
 
@@ -17,8 +20,24 @@ struct SeriesPoint {
   std::string dir;    // the point's folder: analysis.h5, run.log
 };
 
-// Returns the number of rows written (points without analysis.h5 are left out and named on
-// `missing`). Throws FileError when an analysis.h5 cannot be read.
+// One row: a point's series, key, value, its analysis' /summary, /config, /settings, /provenance.
+struct TableRow {
+  std::string series, key, value;
+  std::map<std::string, std::string> summary, config, settings, provenance;
+  double wall_seconds = 0;
+  std::string regime() const;  // "periodic" when period_velocity_status is periodic, else "aperiodic"
+};
+
+// The rows of the points that have an analysis.h5 (the others are named on `missing`).
+std::vector<TableRow> read_series_rows(const std::string& series, const std::string& key,
+                                       const std::vector<SeriesPoint>& points, std::vector<std::string>* missing = nullptr);
+
+// OUT/<stem>.csv and OUT/<stem>.h5 of these rows (the layout above; each /points/<row> also names
+// its series and key); returns <stem>.h5 still open, for the caller's own attributes and groups.
+H5Id write_table_files(const std::vector<TableRow>& rows, const std::string& out_dir, const std::string& stem);
+
+// The series' OUT/table.csv and table.h5. Returns the number of rows written (points without
+// analysis.h5 are left out and named on `missing`). Throws FileError when an analysis.h5 cannot be read.
 std::size_t write_series_table(const std::string& series, const std::string& key, const std::vector<SeriesPoint>& points,
                                const std::string& out_dir, std::vector<std::string>* missing = nullptr);
 
