@@ -1,6 +1,5 @@
 #include "sweep/slurm_submission.hpp"
 
-#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
@@ -11,42 +10,13 @@
 #include "core/config.hpp"
 #include "core/utc_time.hpp"
 #include "sweep/child_process.hpp"
+#include "sweep/sbatch.hpp"
 
 namespace hf {
 
 namespace fs = std::filesystem;
 
 namespace {
-// One word for bash, whatever it holds.
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-// What #SBATCH lines name must be one word: sbatch reads them without a shell.
-void check_one_word(const std::string& what, const std::string& value) {
-  if (value.find_first_of(" \t\n\"'") != std::string::npos)
-    throw ConfigError("--scheduler slurm: " + what + " '" + value +
-                      "' has a space or quote, which #SBATCH lines cannot carry; accepted: a path without them");
-}
-
-std::string job_name(const SlurmSweep& s) {
-  std::string name = "hopperflow-" + fs::path(s.sweep_file).stem().string();
-  for (char& c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
-  return name;
-}
-
-// The #SBATCH lines both jobs share.
-std::string common_header(const SlurmSweep& s, const SlurmOptions& o) {
-  std::string h = "#SBATCH --chdir=" + s.workdir + "\n";
-  if (!o.partition.empty()) h += "#SBATCH --partition=" + o.partition + "\n";
-  if (!o.time.empty()) h += "#SBATCH --time=" + o.time + "\n";
-  for (const auto& a : o.sbatch_args) h += "#SBATCH " + a + "\n";
-  return h;
-}
-
 // "0,2,5": the --array list of task ids.
 std::string task_list(const std::vector<std::size_t>& tasks) {
   std::string s;
@@ -55,21 +25,6 @@ std::string task_list(const std::vector<std::size_t>& tasks) {
     s += std::to_string(t);
   }
   return s;
-}
-
-std::string first_word(const std::string& text) {
-  std::string id = text.substr(0, text.find_first_of(";\n"));  // --parsable: "ID" or "ID;CLUSTER"
-  while (!id.empty() && std::isspace(static_cast<unsigned char>(id.back()))) id.pop_back();
-  return id;
-}
-
-std::string sbatch(const std::vector<std::string>& args, const std::string& what) {
-  const CapturedChild r = run_captured(args);
-  const std::string id = first_word(r.out);
-  if (r.exit_code != 0 || id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
-    throw std::runtime_error("sbatch of the " + what + " failed (exit " + std::to_string(r.exit_code) +
-                             "): " + (r.err.empty() ? r.out : r.err));
-  return id;
 }
 
 }  // namespace
@@ -121,7 +76,7 @@ std::string points_script(const SweepPlan& plan, const SlurmSweep& s, const Slur
   std::string values;
   for (const auto& p : plan.points) {
     if (!values.empty()) values += ' ';
-    values += quoted(p.value);
+    values += shell_quoted(p.value);
   }
   std::ostringstream os;
   os << "#!/bin/bash\n"
@@ -133,17 +88,17 @@ std::string points_script(const SweepPlan& plan, const SlurmSweep& s, const Slur
      << "# To submit both again by hand:\n"
      << "#   id=$(sbatch --parsable " << f.points_script << ") && sbatch --dependency=afterany:$id "
      << f.table_script << "\n"
-     << "#SBATCH --job-name=" << job_name(s) << "\n"
+     << "#SBATCH --job-name=" << sbatch_job_name(s.sweep_file) << "\n"
      << "#SBATCH --array=" << tasks << "\n"
      << "#SBATCH --cpus-per-task=" << o.cpus_per_task << "\n"
      << "#SBATCH --output=" << f.logs << "/point-%A_%a.out\n"
-     << common_header(s, o) << "set -eu\n"
+     << sbatch_common_header(s.workdir, o) << "set -eu\n"
      << "# Threads per point come from the allocation (results do not depend on their number).\n"
      << "export OMP_NUM_THREADS=${SLURM_CPUS_PER_TASK:-1}\n"
      << "values=(" << values << ")  # by array task id: the sweep file's values in order\n"
-     << "exec " << quoted(s.self) << " sweep " << quoted(s.sweep_file) << " --point \"${values[$SLURM_ARRAY_TASK_ID]}\" --resume";
+     << "exec " << shell_quoted(s.self) << " sweep " << shell_quoted(s.sweep_file) << " --point \"${values[$SLURM_ARRAY_TASK_ID]}\" --resume";
   if (s.skip_analysis) os << " --no-analysis";
-  for (const auto& a : s.common_sets) os << " --set " << quoted(a);
+  for (const auto& a : s.common_sets) os << " --set " << shell_quoted(a);
   os << " --set \"run.threads=$OMP_NUM_THREADS\"\n";
   return os.str();
 }
@@ -155,21 +110,21 @@ std::string table_script(const SweepPlan& plan, const SlurmSweep& s, const Slurm
      << "# The step after the points of the sweep " << s.sweep_file << ": the state of every point (a failed\n"
      << "# one is reported and makes this job fail) and the sweep figures from the finished ones. Submitted\n"
      << "# with --dependency=afterany on the array of " << f.points_script << ".\n"
-     << "#SBATCH --job-name=" << job_name(s) << "-table\n"
+     << "#SBATCH --job-name=" << sbatch_job_name(s.sweep_file) << "-table\n"
      << "#SBATCH --cpus-per-task=1\n"
      << "#SBATCH --output=" << f.logs << "/table-%j.out\n"
-     << common_header(s, o) << "set -eu\n"
-     << "exec " << quoted(s.self) << " sweep " << quoted(s.sweep_file) << " --table-only";
+     << sbatch_common_header(s.workdir, o) << "set -eu\n"
+     << "exec " << shell_quoted(s.self) << " sweep " << shell_quoted(s.sweep_file) << " --table-only";
   if (s.skip_analysis) os << " --no-analysis";
-  if (!s.only.empty()) os << " --only " << quoted(s.only);
+  if (!s.only.empty()) os << " --only " << shell_quoted(s.only);
   os << '\n';
   return os.str();
 }
 
 SlurmSubmission submit_slurm_sweep(const SweepPlan& plan, const SlurmSweep& s, const SlurmOptions& o, bool dry_run,
                                    std::ostream& out) {
-  check_one_word("the folder it is started from", s.workdir);
-  check_one_word("the output folder (sweep.out)", fs::absolute(plan.out_root).string());
+  check_sbatch_word("the folder it is started from", s.workdir);
+  check_sbatch_word("the output folder (sweep.out)", fs::absolute(plan.out_root).string());
   const SlurmFiles f = slurm_files(plan);
   fs::create_directories(f.logs);  // sbatch does not make the folder of --output; a task would fail unseen
   auto write = [](const std::string& path, const std::string& text) {
@@ -187,12 +142,12 @@ SlurmSubmission submit_slurm_sweep(const SweepPlan& plan, const SlurmSweep& s, c
         << "\n(dry run: nothing submitted)\n";
     return r;
   }
-  if (!s.tasks.empty()) r.array_job = sbatch({"sbatch", "--parsable", f.points_script}, "points' array");
+  if (!s.tasks.empty()) r.array_job = submit_sbatch({"sbatch", "--parsable", f.points_script}, "points' array");
   try {
     std::vector<std::string> args = {"sbatch", "--parsable"};
     if (!r.array_job.empty()) args.push_back("--dependency=afterany:" + r.array_job);
     args.push_back(f.table_script);
-    r.table_job = sbatch(args, "table job");
+    r.table_job = submit_sbatch(args, "table job");
   } catch (const std::exception& e) {
     if (!r.array_job.empty()) run_captured({"scancel", r.array_job});
     throw std::runtime_error(std::string(e.what()) +
