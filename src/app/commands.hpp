@@ -7,4 +7,5 @@ int validate_main(int argc, char** argv);
 int bench_main(int argc, char** argv);
 int analyze_main(int argc, char** argv);
 int sweep_main(int argc, char** argv);
+int study_main(int argc, char** argv);
 }  // namespace hf::app

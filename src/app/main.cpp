@@ -23,6 +23,7 @@ constexpr Command kCommands[] = {
     {"validate", hf::app::validate_main, "analytic contact benchmarks: measured vs exact, exit 1 on any failure"},
     {"bench", hf::app::bench_main, "performance tables: broadphase strategies, full step"},
     {"sweep", hf::app::sweep_main, "run the study's parametric series from a sweep file"},
+    {"study", hf::app::study_main, "run every series of a study file, then the study table and the period fit"},
 };
 
 void usage(std::ostream& os) {
