@@ -15,19 +15,7 @@ namespace fs = std::filesystem;
 
 namespace hf::app {
 
-void add_scheduling_options(po::options_description& opts, SchedulingOptions& o, const SchedulingHelp& help) {
-  opts.add_options()("dry-run", po::bool_switch(&o.dry_run),
-                     "print the commands, run nothing (Slurm: write the batch scripts, submit nothing)")(
-      "resume", po::bool_switch(&o.resume),
-      "continue points that have a checkpoint; skip finished ones (Slurm: submit only the points not finished)")(
-      "set", po::value(&o.extra_sets)->composing(),
-      "section.key=value for every run (repeatable), e.g. time.duration=7; each point's resulting config "
-      "is checked before any run; not the sweep key, output.file or a key of a point's set.<value>")(
-      "scheduler", po::value(&o.scheduler)->default_value("local"), help.scheduler.c_str())(
-      "status", po::bool_switch(&o.status), help.status.c_str())("table-only", po::bool_switch(&o.table_only),
-                                                                 help.table_only.c_str());
-}
-
+namespace {
 po::options_description slurm_option_group(SlurmOptions& slurm) {
   po::options_description g("with --scheduler slurm");
   g.add_options()("partition", po::value(&slurm.partition), "the partition of the jobs (default: the cluster's)")(
@@ -40,6 +28,21 @@ po::options_description slurm_option_group(SlurmOptions& slurm) {
       "one more sbatch option for every job (repeatable), e.g. --sbatch-arg=--mem=4G, --sbatch-arg=--account=NAME");
   return g;
 }
+}  // namespace
+
+void add_scheduling_options(po::options_description& opts, SchedulingOptions& o, const SchedulingHelp& help) {
+  opts.add_options()("dry-run", po::bool_switch(&o.dry_run),
+                     "print the commands, run nothing (Slurm: write the batch scripts, submit nothing)")(
+      "resume", po::bool_switch(&o.resume),
+      "continue points that have a checkpoint; skip finished ones (Slurm: submit only the points not finished)")(
+      "set", po::value(&o.extra_sets)->composing(),
+      "section.key=value for every run (repeatable), e.g. time.duration=7; each point's resulting config "
+      "is checked before any run; not the sweep key, output.file or a key of a point's set.<value>")(
+      "scheduler", po::value(&o.scheduler)->default_value("local"), help.scheduler.c_str())(
+      "status", po::bool_switch(&o.status), help.status.c_str())("table-only", po::bool_switch(&o.table_only),
+                                                                 help.table_only.c_str());
+  opts.add(slurm_option_group(o.slurm));
+}
 
 std::vector<std::string> joined_sbatch_args(int argc, char** argv) {
   std::vector<std::string> args;
@@ -51,6 +54,28 @@ std::vector<std::string> joined_sbatch_args(int argc, char** argv) {
       args.push_back(arg);
   }
   return args;
+}
+
+int parse_command_line(int argc, char** argv, const std::string& command, const po::options_description& opts,
+                       std::string& file, const std::string& footer, po::variables_map& vm) {
+  po::options_description hidden;
+  hidden.add_options()("file", po::value(&file));
+  po::positional_options_description pos;
+  pos.add("file", 1);
+  po::options_description all;
+  all.add(opts).add(hidden);
+  try {
+    po::store(po::command_line_parser(joined_sbatch_args(argc, argv)).options(all).positional(pos).run(), vm);
+    po::notify(vm);
+  } catch (const std::exception& e) {
+    std::cerr << "hopperflow " << command << ": " << e.what() << "\n\n" << opts;
+    return 2;
+  }
+  if (vm.count("help")) {
+    std::cout << opts << '\n' << footer << '\n';
+    return 0;
+  }
+  return -1;
 }
 
 std::string scheduling_refusal(const po::variables_map& vm, const SchedulingOptions& o) {

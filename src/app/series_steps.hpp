@@ -28,15 +28,20 @@ struct SchedulingHelp {
   std::string scheduler, status, table_only;
 };
 
-// --dry-run, --resume, --set, --scheduler, --status, --table-only into `opts`; the Slurm options
-// (--partition, --time, --cpus-per-task, --sbatch-arg) as their own group, to add after.
+// --dry-run, --resume, --set, --scheduler, --status, --table-only into `opts`, then the Slurm
+// options (--partition, --time, --cpus-per-task, --sbatch-arg) as a group of their own.
 void add_scheduling_options(boost::program_options::options_description& opts, SchedulingOptions& o,
                             const SchedulingHelp& help);
-boost::program_options::options_description slurm_option_group(SlurmOptions& slurm);
 
 // The command line with "--sbatch-arg --mem=4G" as one token: program_options takes a next
 // token that starts with '-' for an option, not for the value.
 std::vector<std::string> joined_sbatch_args(int argc, char** argv);
+
+// Parses `hopperflow COMMAND FILE [options]` into vm (and FILE into `file`): -1 to go on, else the
+// exit status to return: 0 after --help (the options, then `footer`), 2 after a parse error.
+int parse_command_line(int argc, char** argv, const std::string& command,
+                       const boost::program_options::options_description& opts, std::string& file,
+                       const std::string& footer, boost::program_options::variables_map& vm);
 
 // The checks of the shared options that need no file: "" when they are fine, else the refusal
 // naming the option, its value and what is accepted.

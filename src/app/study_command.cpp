@@ -105,25 +105,9 @@ int hf::app::study_main(int argc, char** argv) {
        "the study step alone: how many points of each series finished, then study_table.csv/.h5, period_fit.json "
        "and the study figures from those with an analysis; runs no point; exit 1 when a point is not finished "
        "(the Slurm study job)"});
-  opts.add(slurm_option_group(o.slurm));
-  po::options_description hidden;
-  hidden.add_options()("study", po::value(&study_file));
-  po::positional_options_description pos;
-  pos.add("study", 1);
-  po::options_description all;
-  all.add(opts).add(hidden);
   po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(joined_sbatch_args(argc, argv)).options(all).positional(pos).run(), vm);
-    po::notify(vm);
-  } catch (const std::exception& e) {
-    std::cerr << "hopperflow study: " << e.what() << "\n\n" << opts;
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << opts << "\nStudy file format: configs/sweeps/README.md (\"The whole study\"); what comes out: docs/STUDY.md\n";
-    return 0;
-  }
+  const char* footer = "Study file format: configs/sweeps/README.md (\"The whole study\"); what comes out: docs/STUDY.md";
+  if (const int rc = parse_command_line(argc, argv, "study", opts, study_file, footer, vm); rc >= 0) return rc;
   auto refuse = [](const std::string& why) {
     std::cerr << "hopperflow study: " << why << '\n';
     return 2;

@@ -35,25 +35,9 @@ int hf::app::sweep_main(int argc, char** argv) {
        "of its log, not started) from its files; runs nothing",
        "the step after the points: the state of every point, then the figures from the finished ones; runs no "
        "point; exit 1 when a point is not finished (the Slurm table job)"});
-  opts.add(slurm_option_group(o.slurm));
-  po::options_description hidden;
-  hidden.add_options()("sweep", po::value(&sweep_file));
-  po::positional_options_description pos;
-  pos.add("sweep", 1);
-  po::options_description all;
-  all.add(opts).add(hidden);
   po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(joined_sbatch_args(argc, argv)).options(all).positional(pos).run(), vm);
-    po::notify(vm);
-  } catch (const std::exception& e) {
-    std::cerr << "hopperflow sweep: " << e.what() << "\n\n" << opts;
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << opts << "\nSweep file format and the files of each point: configs/sweeps/README.md\n";
-    return 0;
-  }
+  const char* footer = "Sweep file format and the files of each point: configs/sweeps/README.md";
+  if (const int rc = parse_command_line(argc, argv, "sweep", opts, sweep_file, footer, vm); rc >= 0) return rc;
   if (sweep_file.empty()) {
     std::cerr << "hopperflow sweep: give a sweep file, e.g. configs/sweeps/angle.ini\n";
     return 2;
