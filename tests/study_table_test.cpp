@@ -36,9 +36,13 @@ TEST(StudyTable, AllSeriesRowsInOneTableAndThePeriodFitOfItsPeriodicPoints) {
   EXPECT_EQ(t.rows, 6u);
   EXPECT_EQ(t.missing, std::vector<std::string>{"height hopper.height=13"});
   ASSERT_TRUE(t.fit.fitted) << t.fit.refusal;
-  EXPECT_EQ(t.fit.used.size(), 5u);  // the aperiodic H = 11 is not
-  ASSERT_EQ(t.fit.unusable.size(), 1u);
-  EXPECT_EQ(t.fit.unusable[0].label, "height hopper.height=11");
+  // Not in it: the height series' H = 9, the same run config as the stiffness series' k_n = 1e4 (one
+  // measurement, counted once), and the aperiodic H = 11.
+  EXPECT_EQ(t.fit.used.size(), 4u);
+  ASSERT_EQ(t.fit.unusable.size(), 2u);
+  EXPECT_EQ(t.fit.unusable[0].label, "height hopper.height=9");
+  EXPECT_EQ(t.fit.unusable[0].why, "the same run config as stiffness contact.kn=1e4, counted once");
+  EXPECT_EQ(t.fit.unusable[1].label, "height hopper.height=11");
   EXPECT_NEAR(t.fit.a, kStudyA, 1e-9);
   EXPECT_NEAR(t.fit.b, kStudyB, 1e-9);
   EXPECT_NEAR(t.fit.c, kStudyC, 1e-8);
@@ -63,13 +67,13 @@ TEST(StudyTable, AllSeriesRowsInOneTableAndThePeriodFitOfItsPeriodicPoints) {
   EXPECT_EQ(attrs.at("status"), "fitted");
   EXPECT_EQ(attrs.at("uncertainty"), "defined");
   EXPECT_NEAR(read_double_attribute(fit, "a"), kStudyA, 1e-9);
-  EXPECT_EQ(read_double_attribute(fit, "degrees_of_freedom"), 2);
-  EXPECT_EQ(read_doubles(h5, "/period_fit/used/height"), (std::vector<double>{9, 9, 9, 7, 9}));
+  EXPECT_EQ(read_double_attribute(fit, "degrees_of_freedom"), 1);
+  EXPECT_EQ(read_doubles(h5, "/period_fit/used/height"), (std::vector<double>{9, 9, 9, 7}));
   H5Id row = open_group(h5, "/points/3");
   EXPECT_EQ(read_attributes_as_text(row).at("series"), "height");
 
   const std::string json = read_text_file(dir.path / "out" / "period_fit.json");
-  for (const char* part : {"\"status\": \"fitted\"", "\"degrees_of_freedom\": 2", "\"label\": \"height hopper.height=7\"",
+  for (const char* part : {"\"status\": \"fitted\"", "\"degrees_of_freedom\": 1", "\"label\": \"height hopper.height=7\"",
                            "{\"label\": \"height hopper.height=11\", \"why\": \"aperiodic (period_velocity_status = not_significant)\"}"})
     EXPECT_NE(json.find(part), std::string::npos) << part << " not in\n" << json;
 }

@@ -18,6 +18,7 @@ std::string text(double v) {
 
 // "" when the point can enter the fit, else why not.
 std::string why_unusable(const PeriodPoint& p) {
+  if (!p.same_run_as.empty()) return "the same run config as " + p.same_run_as + ", counted once";
   if (p.status != "periodic") return "aperiodic (period_velocity_status = " + (p.status.empty() ? "missing" : p.status) + ")";
   if (!(std::isfinite(p.period) && p.period > 0)) return "period_velocity = " + text(p.period) + " is not a positive number";
   if (!(std::isfinite(p.kn) && p.kn > 0)) return "contact.kn = " + text(p.kn) + " is not a positive number";

@@ -21,6 +21,8 @@ struct PeriodPoint {
   double height = 0;      // hopper.height of its run (NaN: not in its config)
   double period = 0;      // period_velocity of its analysis (NaN: none found)
   std::string status;     // period_velocity_status; the point is periodic when it is "periodic"
+  std::string same_run_as;  // label of an earlier point with the same run config (the reference is
+                            // in both series): one measurement, so it enters the fit once
 };
 
 struct UnusablePoint {

@@ -1,5 +1,6 @@
 #include "study_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -24,16 +25,33 @@ double number_of(const std::map<std::string, std::string>& m, const std::string&
   }
 }
 
+// What decides a run's trajectory and its analysis: its config without where it writes and how
+// many threads it uses (the results do not depend on them).
+std::map<std::string, std::string> run_identity(const std::map<std::string, std::string>& config) {
+  std::map<std::string, std::string> id = config;
+  id.erase("output.file");
+  id.erase("run.threads");
+  return id;
+}
+
 }  // namespace
 
 std::vector<PeriodPoint> period_points(const std::vector<TableRow>& rows) {
   std::vector<PeriodPoint> pts;
+  std::vector<std::pair<std::map<std::string, std::string>, std::string>> seen;  // run identity, label
   for (const auto& r : rows) {
     if (r.key != kStiffnessKey && r.key != kHeightKey) continue;
     const auto status = r.summary.find("period_velocity_status");
-    pts.push_back({r.series + " " + r.key + "=" + r.value, number_of(r.config, kStiffnessKey),
-                   number_of(r.config, kHeightKey), number_of(r.summary, "period_velocity"),
-                   status == r.summary.end() ? "" : status->second});
+    PeriodPoint p{r.series + " " + r.key + "=" + r.value, number_of(r.config, kStiffnessKey),
+                  number_of(r.config, kHeightKey), number_of(r.summary, "period_velocity"),
+                  status == r.summary.end() ? "" : status->second, ""};
+    const auto id = run_identity(r.config);
+    const auto same = std::find_if(seen.begin(), seen.end(), [&](const auto& s) { return s.first == id; });
+    if (same != seen.end())
+      p.same_run_as = same->second;
+    else
+      seen.emplace_back(id, p.label);
+    pts.push_back(std::move(p));
   }
   return pts;
 }
