@@ -151,10 +151,12 @@ TEST(AnalysisPeriodDetection, StatusRulesOnConstructedAutocorrelations) {
     const Autocorrelation a = cosine_autocorrelation(c.longest_lag, 98, c.amp, c.pairs);
     const PeriodSearch p = find_period(a, bartlett_band(a), 0.5);
     EXPECT_EQ(p.status, c.status);
-    if (c.status == PeriodStatus::none || c.status == PeriodStatus::edge) {
+    if (c.status == PeriodStatus::edge) {
       EXPECT_TRUE(std::isnan(p.lag) && std::isnan(p.value) && std::isnan(p.band));  // never the edge lag
       continue;
     }
+    // none: no period, but where the highest maximum is and how high (the study plots it).
+
     EXPECT_NEAR(p.lag, 98, 1e-6);
     EXPECT_NEAR(p.value, c.amp, 1e-9);
     EXPECT_NEAR(p.band, band_at_peak(c.amp, static_cast<double>(c.pairs)), 1e-12);
@@ -234,10 +236,15 @@ TEST(AnalysisPeriodDetection, WhiteNoiseAndADriftHaveNoPeriod) {
     }
     const Found w = detect(white, L);
     EXPECT_EQ(w.search.status, PeriodStatus::none);
-    EXPECT_TRUE(std::isnan(w.search.lag));
+    // White noise still has a highest maximum after the decay: reported, below the search band.
+    ASSERT_TRUE(std::isfinite(w.search.lag));
+    EXPECT_LT(w.search.value, 0.5);
+    EXPECT_LT(w.search.value, w.search.band * search_band_factor(L, zero_lag_decay(w.a.value)) / 1.96);
+    EXPECT_NEAR(w.search.value, value_at(w.a.value, w.search.lag), 1e-12);
     // Two segments of a straight line are perfectly correlated at every lag: A never decays, no peak.
     const Found d = detect(drift, L);
     EXPECT_EQ(d.search.status, PeriodStatus::none);
+    EXPECT_TRUE(std::isnan(d.search.lag) && std::isnan(d.search.value));  // no maximum at all
     for (std::size_t l = 0; l <= L; ++l) EXPECT_NEAR(d.a.value[l], 1.0, 1e-12) << l;
   }
 }

@@ -114,7 +114,7 @@ TEST(StudyCommand, TableOnlyWritesTheStudyTableTheFitAndTheFiguresFromTheFinishe
   const CommandOutput r = study_in(dir, {"study.ini", "--table-only"});
   ASSERT_EQ(r.code, 0) << r.out;
   for (const char* part : {"series stiffness: 3 of 3 points finished", "series height: 3 of 3 points finished",
-                           "6 rows", "over 5 periodic points (2 degrees of freedom)", "a = -0.5 +- ",
+                           "6 rows", "over 4 periodic points (1 degree of freedom)", "not used: height hopper.height=9 (the same run config as", "a = -0.5 +- ",
                            "not used: height hopper.height=11 (aperiodic (period_velocity_status = not_significant))"})
     EXPECT_TRUE(has(r.out, part)) << part << " not in\n" << r.out;
   const fs::path out = dir.path / "out_study";

@@ -138,6 +138,7 @@ PeriodSearch find_period(const Autocorrelation& ac, const std::vector<double>& b
   const double search = search_band_factor(L, q) / kBandZ;
 
   std::vector<Candidate> peaks;
+  Candidate highest_rejected{kNaN, -std::numeric_limits<double>::infinity(), kNaN, false};
   std::size_t next = q + 1;
   for (std::size_t l = q + 1; l <= L; ++l) {
     if (l < next || !std::isfinite(a[l]) || !std::isfinite(a[l - 1]) || !(a[l] > a[l - 1])) continue;
@@ -149,11 +150,19 @@ PeriodSearch find_period(const Autocorrelation& ac, const std::vector<double>& b
     const bool edge = r.kind == Kind::edge;
     const double lag = edge ? static_cast<double>(L) : r.lag;
     const double value = edge ? a[L] : value_at(a, lag), b = value_at(band, lag);
-    if (value >= threshold || value > search * b) peaks.push_back({lag, value, b, edge});
+    if (value >= threshold || value > search * b)
+      peaks.push_back({lag, value, b, edge});
+    else if (!edge && value > highest_rejected.value)
+      highest_rejected = {lag, value, b, false};
     if (edge) break;
     next = std::max(next, static_cast<std::size_t>(std::ceil(lag)) + half);
   }
-  if (peaks.empty()) return none;
+  // No peak out of the noise: still say where the highest one is (the study plots the maximum
+  // autocorrelation of every run, periodic or not).
+  if (peaks.empty())
+    return std::isfinite(highest_rejected.lag)
+               ? PeriodSearch{PeriodStatus::none, highest_rejected.lag, highest_rejected.value, highest_rejected.band}
+               : none;
   // Starts on either side of one peak converge to it: keep it once.
   std::sort(peaks.begin(), peaks.end(), [](const Candidate& x, const Candidate& y) { return x.lag < y.lag; });
   peaks.erase(std::unique(peaks.begin(), peaks.end(), [](const Candidate& x, const Candidate& y) { return y.lag - x.lag < 1; }),

@@ -12,7 +12,8 @@ namespace hf::analysis {
 
 enum class PeriodStatus {
   periodic,         // the dominant peak reaches the threshold and stands above the noise band
-  none,             // no peak after the zero-lag decay (white noise, a drift, A never reaching zero)
+  none,             // no peak out of the noise after the zero-lag decay (white noise; a drift, A
+                    // never reaching zero, has no peak at all)
   edge,             // the dominant peak is A still rising at the longest lag: the period lies beyond
   below_threshold,  // a peak that stands out of the noise but stays below the threshold
   not_significant,  // a peak at or above the threshold but inside the noise band at its lag
@@ -38,9 +39,11 @@ double search_band_factor(std::size_t longest_lag, std::size_t decay);
 
 struct PeriodSearch {
   PeriodStatus status = PeriodStatus::none;
-  double lag;    // the dominant peak's lag in samples; NaN for none and edge
-  double value;  // A at that lag (linear interpolation); NaN for none and edge
-  double band;   // the band at that lag; NaN for none and edge
+  // The dominant peak's lag in samples, A there (linear interpolation) and the band there; for none
+  // the highest local maximum after the decay (NaN when there is none); NaN for edge.
+  double lag;
+  double value;
+  double band;
 };
 
 // The peaks are the local maxima after the zero-lag decay, each refined by a least-squares parabola

@@ -101,7 +101,7 @@ std::string period_fit_text(const PeriodPowerLaw& f) {
   }
   const bool d = f.uncertainty_defined();
   os << "period fit " << kModel << " over " << f.used.size() << " periodic points (" << f.degrees_of_freedom
-     << " degrees of freedom):\n"
+     << (f.degrees_of_freedom == 1 ? " degree" : " degrees") << " of freedom):\n"
      << "  a = " << with_error(f.a, f.se_a, d) << "   (exponent of k_n)\n"
      << "  b = " << with_error(f.b, f.se_b, d) << "   (exponent of H)\n"
      << "  c = " << with_error(f.c, f.se_c, d) << "   (log c = " << with_error(f.log_c, f.se_log_c, d) << ")\n";
