@@ -137,6 +137,9 @@ def fit_figure(fit, out):
         ax.loglog(x[other], y[other], "o", color="tab:orange", mfc="none", label="the other series, collapsed")
         xs = np.geomspace(x.min() / 1.2, x.max() * 1.2, 50)
         ax.loglog(xs, c * xs ** (a if ax is ak else b), "r-", label="fit")
+        # At least a factor 2 in height: a near-flat dependence must look flat, not fill the panel.
+        mid = np.sqrt(y.min() * y.max())
+        ax.set_ylim(min(y.min() / 1.1, mid / np.sqrt(2)), max(y.max() * 1.1, mid * np.sqrt(2)))
         ax.set_xlabel(xl)
         ax.set_ylabel(yl)
         ax.grid(alpha=0.3, which="both")
