@@ -15,14 +15,8 @@ namespace fs = std::filesystem;
 // A number of a row's text map; NaN when absent or not a number.
 double number_of(const std::map<std::string, std::string>& m, const std::string& key) {
   const auto it = m.find(key);
-  if (it == m.end()) return NAN;
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(it->second, &used);
-    return used == it->second.size() ? v : NAN;
-  } catch (const std::exception&) {
-    return NAN;
-  }
+  double v = NAN;
+  return it != m.end() && is_number(it->second, v) ? v : NAN;
 }
 
 // What decides a run's trajectory and its analysis: its config without where it writes and how

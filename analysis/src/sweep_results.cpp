@@ -14,16 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool is_number(const std::string& s, double& v) {
-  try {
-    std::size_t used = 0;
-    v = std::stod(s, &used);
-    return used == s.size();
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string out = "\"";
@@ -38,6 +28,16 @@ std::map<std::string, std::string> group_attributes(hid_t file, const std::strin
 }
 
 }  // namespace
+
+bool is_number(const std::string& s, double& v) {
+  try {
+    std::size_t used = 0;
+    v = std::stod(s, &used);
+    return used == s.size();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
 
 std::string TableRow::regime() const {
   auto it = summary.find("period_velocity_status");

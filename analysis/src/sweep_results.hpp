@@ -44,4 +44,7 @@ std::size_t write_series_table(const std::string& series, const std::string& key
 // Wall time of a point's run from its run.log: every invocation's fill and discharge seconds.
 double run_wall_seconds(const std::string& run_log);
 
+// Whether the whole of `s` is a number (then in `v`): the table's test of a summary or config text.
+bool is_number(const std::string& s, double& v);
+
 }  // namespace hf::analysis
