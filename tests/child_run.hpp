@@ -10,19 +10,30 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iostream>
 #include <string>
 #include <thread>
 #include <vector>
 
 extern char** environ;
 
-// `hopperflow ARGS --quiet`, waited for; its exit code, or -1 if it did not exit.
+// `hopperflow ARGS --quiet`, waited for; its exit code, or -1 if it did not exit. A failing
+// child's messages go to the test's log, so a failure seen only on CI says why.
 inline int run_binary(const std::vector<std::string>& args) {
+  const std::string messages =
+      (std::filesystem::temp_directory_path() / ("hf_child_" + std::to_string(::getpid()) + ".txt")).string();
   std::string cmd = HOPPERFLOW_BINARY;
   for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " --quiet > /dev/null 2>&1";
+  cmd += " --quiet > '" + messages + "' 2>&1";
   const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  const int code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  if (code != 0) {
+    std::ifstream in(messages);
+    std::cerr << "[" << cmd << "] exited " << code << ":\n" << in.rdbuf() << '\n';
+  }
+  std::filesystem::remove(messages);
+  return code;
 }
 
 // `hopperflow ARGS` as a child process, not waited for; -1 if it did not start.

@@ -334,6 +334,60 @@ TEST(RunFile, ResumeDropsFramesAndDischargeAfterTheCheckpointAndContinuesNumberi
   EXPECT_THROW(hf::RunFileWriter::reopen_for_resume(tmp.file("missing.h5"), 1.0), hf::IoError);
 }
 
+// The state a kill inside append_frame's second flush can leave (seen on CI): the newest
+// frame's link on disk, its group's link count still 0. Resuming before that frame must delete
+// it; resuming after it must keep it, and a later resume before it must still delete it.
+TEST(RunFile, ResumeDeletesOrKeepsAFrameWhoseLinkCountAKillTore) {
+  TempDir tmp;
+  const std::string path = tmp.file("run.h5");
+  auto p = make_grains(4);
+  auto write_frames = [&] {
+    hf::RunFileWriter w(path, hf::Config(), p);
+    for (int k = 0; k < 3; ++k) {
+      set_state(p, k);
+      w.append_frame(0.1 * k, p, coordination_of(p));
+    }
+  };
+  // A child lowers the count, flushes it and dies without closing: closed, HDF5 would delete
+  // the group that no link counts any more.
+  auto tear_link_count = [&](const char* frame) {
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+      const hid_t g = f < 0 ? -1 : H5Gopen2(f, frame, H5P_DEFAULT);
+      _exit(g >= 0 && H5Odecr_refcount(g) >= 0 && H5Fflush(f, H5F_SCOPE_GLOBAL) >= 0 ? 0 : 1);
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    H5O_info_t info;
+    ASSERT_GE(H5Oget_info_by_name2(f, frame, &info, H5O_INFO_BASIC, H5P_DEFAULT), 0);
+    EXPECT_EQ(info.rc, 0u);
+    H5Fclose(f);
+  };
+  auto frame_times = [&] {
+    std::vector<double> t;
+    for (const auto& f : hf::RunFileReader(path).frames()) t.push_back(f.time);
+    return t;
+  };
+  write_frames();
+  tear_link_count("/frames/000002");
+  hf::RunFileWriter::reopen_for_resume(path, 0.15).close();
+  EXPECT_EQ(frame_times(), (std::vector<double>{0.0, 0.1}));
+
+  std::filesystem::remove(path);
+  std::filesystem::remove(tmp.file("run.xdmf"));
+  write_frames();
+  tear_link_count("/frames/000002");
+  hf::RunFileWriter::reopen_for_resume(path, 0.25).close();
+  EXPECT_EQ(frame_times(), (std::vector<double>{0.0, 0.1, 0.2}));
+  hf::RunFileWriter::reopen_for_resume(path, 0.05).close();
+  EXPECT_EQ(frame_times(), (std::vector<double>{0.0}));
+}
+
 // A child writes frames and discharge records as fast as it can and is SIGKILLed at scattered
 // points (inside HDF5 calls, between them, during creation). After every kill the file must
 // open, hold at least every frame the child had finished, each with exactly the data written,

@@ -62,6 +62,17 @@ std::vector<double> diameters_of(const Particles& g) {
   return d;
 }
 
+// A kill inside append_frame's second flush can leave the newest link on disk without the
+// link count it gave its group (still 0, as when the group was anonymous): HDF5 then refuses
+// to delete that link ("link count would be negative"), and a resume before that frame failed.
+void repair_link_count(hid_t group, const std::string& path, const std::string& name) {
+  H5O_info_t info;
+  if (H5Oget_info2(group, &info, H5O_INFO_BASIC) < 0) h5::fail(path, "reading frame " + name + "'s link count");
+  if (info.rc > 0) return;
+  if (H5Oincr_refcount(group) < 0) h5::fail(path, "repairing frame " + name + "'s link count");
+  log_warning(path + ": frame " + name + "'s link was torn by a kill; repaired");
+}
+
 }  // namespace
 
 struct RunFileWriter::State {
@@ -230,6 +241,7 @@ RunFileWriter RunFileWriter::reopen_for_resume(const std::string& path, double t
     int bytes = s->float_bytes;
     try {
       h5::Id g = h5::open_group(s->frames, name, path);
+      repair_link_count(g, path, name);
       t = h5::read_double_attr(g, "time", path);
       grains = h5::dataset_dims(g, "id", path).at(0);
       h5::Id ds = h5::open_dataset(g, "position", path);
@@ -318,8 +330,9 @@ void RunFileWriter::append_frame(double time, const Particles& p, const std::vec
   // Two flushes per frame, so that a kill inside either leaves the older frames intact:
   // (1) the frame is built as an anonymous group, reachable from nothing on disk, and flushed;
   // (2) it is linked into /frames and flushed again. The second flush rewrites, in place,
-  // only the /frames name heap and symbol-table node, appending to both; a kill inside it can
-  // at worst leave the newest link half-written.
+  // only the /frames name heap and symbol-table node, appending to both, and the group's link
+  // count; a kill inside it can at worst leave the newest link half-written, or written without
+  // that count (reopen_for_resume repairs it).
   const std::string name = frame_name(s.next_frame);
   auto gcpl = untimed(H5P_GROUP_CREATE, path);
   // Links in the group's own header (new-style group): no symbol-table node per frame.
