@@ -1,6 +1,7 @@
 // A checkpoint must give back exactly the state written (bit for bit), and replacing one must
 // never leave a half-written file under its name.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include "temp_dir.hpp"
 #include <unistd.h>
@@ -127,6 +128,25 @@ TEST(Checkpoint, ReplacingIsAtomicAndLeavesNoTemporary) {
     EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
   }
   EXPECT_EQ(files, 1u);
+}
+
+// A writer SIGKILLed before its rename leaves `state.h5.tmp-PID`; the next checkpoint written
+// removes those of processes that have ended, never one of a process still running.
+TEST(Checkpoint, TemporariesOfEndedWritersAreRemovedByTheNextCheckpoint) {
+  TempDir tmp;
+  const auto path = (tmp.path / "state.h5").string();
+  const pid_t ended = fork();
+  ASSERT_GE(ended, 0);
+  if (ended == 0) _exit(0);
+  ASSERT_EQ(waitpid(ended, nullptr, 0), ended);
+  const std::string of_ended = path + ".tmp-" + std::to_string(ended);
+  const std::string of_running = path + ".tmp-" + std::to_string(getppid());  // this test's parent
+  const std::string not_a_temporary = path + ".tmp-notes";
+  for (const auto& f : {of_ended, of_running, not_a_temporary}) std::ofstream(f) << "left by a kill";
+  hf::write_checkpoint(path, sample_checkpoint());
+  EXPECT_FALSE(fs::exists(of_ended));
+  EXPECT_TRUE(fs::exists(of_running));
+  EXPECT_TRUE(fs::exists(not_a_temporary));
 }
 
 TEST(Checkpoint, ReadingSomethingElseIsAnErrorNamingTheFile) {

@@ -1,8 +1,10 @@
 #include "io/checkpoint.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 
@@ -90,6 +92,22 @@ void write_file(const std::string& tmp, const std::string& path, const Checkpoin
   if (H5Fclose(f) < 0) h5::fail(tmp, "closing");
 }
 
+// A writer killed before its rename leaves `path.tmp-PID` behind, as large as a checkpoint; once a
+// newer checkpoint is in place, those of processes that no longer exist are of no use.
+void remove_temporaries_of_dead_writers(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  const std::string prefix = p.filename().string() + ".tmp-";
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(p.parent_path().empty() ? fs::path(".") : p.parent_path(), ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string pid = name.substr(prefix.size());
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (::kill(static_cast<pid_t>(std::stol(pid)), 0) != 0 && errno == ESRCH) fs::remove(e.path(), ec);
+  }
+}
+
 }  // namespace
 
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
@@ -117,6 +135,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   }
   const auto dir = std::filesystem::path(path).parent_path();
   fsync_path(dir.empty() ? "." : dir.string(), O_RDONLY | O_DIRECTORY);  // the rename itself
+  remove_temporaries_of_dead_writers(path);
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
