@@ -1,7 +1,8 @@
 // `hopperflow run` end to end on a tiny hopper packing (no fill): mass accounting
 // at every discharge record; a run killed (-9) between checkpoints then resumed, and a
 // run stopped by SIGINT at a step no checkpoint is scheduled at then resumed, give the
-// same frames, bit for bit, as an uninterrupted run.
+// same frames, bit for bit, as an uninterrupted run; so does a run file left without any
+// checkpoint, which only its own config may start over.
 #include <gtest/gtest.h>
 
 #include "child_run.hpp"
@@ -97,6 +98,31 @@ TEST(RunDischarge, RunKilledBetweenCheckpointsThenResumedGivesTheSameFramesBitwi
   const std::string c_out = (dir.path / "c").string();
   ASSERT_EQ(run_binary({"run", ini, "--out", c_out}), 0);
   ASSERT_TRUE(fs::exists(fs::path(c_out) / "run.checkpoint.h5"));
+  ASSERT_EQ(run_binary({"run", ini, "--out", c_out, "--resume"}), 0);
+  expect_same_run_file((dir.path / "a" / "run.h5").string(), c_out + "/run.h5");
+}
+
+// The discharge removes the fill's checkpoint when it starts; until its own first checkpoint a
+// kill leaves a run file and no checkpoint (found by scripts/kill_campaign.sh). A run file written
+// with the same config is then written again from the start, to the same bits; one written with
+// another config is refused and left as it was.
+TEST(RunDischarge, RunFileWithoutCheckpointStartsOverUnderItsOwnConfigAndIsKeptUnderAnother) {
+  TempDir dir("no_ckpt");
+  write_tiny_hopper_grains(dir.path / "grains.csv");
+  write_config(dir.path / "run.ini", dir.path / "grains.csv", 0.3);
+  const std::string ini = (dir.path / "run.ini").string();
+  ASSERT_EQ(run_binary({"run", ini, "--out", (dir.path / "a").string()}), 0);
+  const std::string b_out = (dir.path / "b").string();
+  ASSERT_EQ(run_binary({"run", ini, "--out", b_out, "--set", "time.duration=0.15"}), 0);
+  ASSERT_TRUE(fs::remove(fs::path(b_out) / "run.checkpoint.h5"));
+  const auto size_before = fs::file_size(fs::path(b_out) / "run.h5");
+  EXPECT_EQ(run_binary({"run", ini, "--out", b_out, "--resume"}), 2) << "a run file of another config was taken";
+  EXPECT_EQ(fs::file_size(fs::path(b_out) / "run.h5"), size_before);
+  EXPECT_FALSE(fs::exists(fs::path(b_out) / "run.checkpoint.h5"));
+
+  const std::string c_out = (dir.path / "c").string();
+  ASSERT_EQ(run_binary({"run", ini, "--out", c_out}), 0);
+  ASSERT_TRUE(fs::remove(fs::path(c_out) / "run.checkpoint.h5"));
   ASSERT_EQ(run_binary({"run", ini, "--out", c_out, "--resume"}), 0);
   expect_same_run_file((dir.path / "a" / "run.h5").string(), c_out + "/run.h5");
 }

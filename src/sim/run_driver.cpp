@@ -15,6 +15,7 @@
 #include "io/io_error.hpp"
 #include "io/run_file.hpp"
 #include "io/xdmf.hpp"
+#include "io/xdmf_vertex_index.hpp"
 #include "sim/checkpoint_output.hpp"
 #include "sim/discharge.hpp"
 #include "sim/discharge_loop.hpp"
@@ -126,6 +127,22 @@ void check_run_inputs(const Config& c, bool resume) {
 
 namespace {
 
+// The run file's /config holds every value of `c` (run.threads aside, as in run_key).
+bool written_with(const std::string& run_h5, const Config& c) {
+  std::map<std::string, std::string> written;
+  try {
+    written = RunFileReader(run_h5).config();
+  } catch (const IoError&) {
+    return false;
+  }
+  for (const auto& [k, v] : c.values()) {
+    if (k == "run.threads") continue;
+    const auto it = written.find(k);
+    if (it == written.end() || it->second != v) return false;
+  }
+  return true;
+}
+
 struct ResumePoint {
   std::optional<RunCheckpoint> discharge, fill;
 };
@@ -149,10 +166,16 @@ ResumePoint find_resume_point(const Config& c, bool resume, const std::string& c
       rp.discharge = std::move(read);
     }
   } else if (resume && fs::exists(out)) {
-    // Killed before its first checkpoint: starting over would delete the partial output, which
-    // is the user's to delete (earlier results are never overwritten).
-    throw ConfigError("config: output.file = '" + out + "': --resume found no checkpoint '" + ckpt_path +
-                      "' to continue from; remove the run file (and run.xdmf) to start over, or choose another --out");
+    // Killed between the discharge's start (which removes the fill's checkpoint) and its first
+    // checkpoint. A run file of this very config is what the discharge will write again, bit for
+    // bit, from the fill's packing: it starts over. Any other file is the user's, never replaced.
+    if (!written_with(out, c))
+      throw ConfigError("config: output.file = '" + out + "': --resume found no checkpoint '" + ckpt_path +
+                        "' and a run file of another config; remove the run file (and run.xdmf) to start over, or "
+                        "choose another --out");
+    log_warning(out + ": no checkpoint of its discharge yet (stopped before the first): the discharge starts over");
+    const std::string xdmf = xdmf_path_for(out);
+    for (const std::string& p : {out, xdmf, vertex_index_path_for(xdmf)}) fs::remove(p);
   } else if (!resume && fs::exists(ckpt_path)) {
     // A fill stopped under this very config continues even without --resume (a sweep restarts
     // points that have no run file that way): it ends in the same packing, bit for bit, sooner.
