@@ -34,3 +34,9 @@ foreach(src ${HOPPERFLOW_TEST_SOURCES})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   endif()
 endforeach()
+
+# The kill campaign's short version (docs/RELIABILITY.md has the 20-kill table): three runs of a
+# small hopper killed with SIGKILL at moments drawn from seed 1, each resumed to the same bits.
+add_test(NAME KillCampaign.ThreeKillsEachResumedToTheSameBits
+  COMMAND ${CMAKE_COMMAND} -E env HOPPERFLOW=$<TARGET_FILE:hopperflow> ${CMAKE_SOURCE_DIR}/scripts/kill_campaign.sh 3 1)
+set_tests_properties(KillCampaign.ThreeKillsEachResumedToTheSameBits PROPERTIES TIMEOUT 300)
