@@ -3,7 +3,7 @@
 // cell per grain, so that the representation ParaView picks by default draws them; and it renders
 // to a PNG that shows them (analysis/paraview/render_xdmf_frame.py under pvpython, which reads the
 // PNG back and exits non-zero when too few pixels differ from the background). Skipped, with a
-// message, where pvpython is absent or no X display can be had.
+// message, only where pvpython or Xvfb is not installed (scripts/test.sh installs both).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -22,7 +22,9 @@
 #include <vector>
 
 #include "io/run_file.hpp"
+#include "read_text_file.hpp"
 #include "temp_dir.hpp"
+#include "virtual_display.hpp"
 
 namespace hf {
 namespace {
@@ -32,7 +34,7 @@ namespace fs = std::filesystem;
 bool have(const char* tool) { return std::system((std::string("command -v ") + tool + " > /dev/null 2>&1").c_str()) == 0; }
 
 // Debian's pvpython renders through X only: a virtual display when none is set.
-bool can_render() { return std::getenv("DISPLAY") || have("xvfb-run"); }
+bool can_render() { return std::getenv("DISPLAY") || have("Xvfb"); }
 
 // A column of 60 grains falling in a cone, each started with its own downward speed so the
 // velocity magnitude, and so the colour, runs along the column. Frames at t = 0, 0.05, 0.1.
@@ -95,15 +97,13 @@ struct ScriptResult {
   }
 };
 
-// Runs the script on frame 1 of the tiny run (of its run.xdmf, or of `xdmf_name` beside it). Concurrent `xvfb-run -a` (other test processes)
-// can pick the same display number, and pvpython is then refused ("bad X server connection"):
-// the search for a free number starts at one of this process's own, and a refused run is tried
-// again, up to three times.
+// Runs the script on frame 1 of the tiny run (of its run.xdmf, or of `xdmf_name` beside it), on
+// this process's virtual display when none is set; a run the X server refused is tried again,
+// up to three times.
 ScriptResult run_script(const std::string& png_name, const std::string& options,
                         const std::string& xdmf_name = "run.xdmf") {
   const TinyRun& t = tiny_run();
-  const std::string x =
-      std::getenv("DISPLAY") ? "" : "xvfb-run -n " + std::to_string(200 + ::getpid() % 800) + " -a ";
+  const std::string x = std::getenv("DISPLAY") ? "" : "DISPLAY=" + VirtualDisplay::instance().name() + " ";
   ScriptResult res;
   res.log = t.dir.file(png_name + ".txt");
   const std::string cmd = x + "pvpython '" + std::string(HOPPERFLOW_SOURCE_DIR) +
@@ -127,7 +127,10 @@ ScriptResult run_script(const std::string& png_name, const std::string& options,
 #define SKIP_WITHOUT_PARAVIEW()                                                                         \
   do {                                                                                                  \
     if (!have("pvpython")) GTEST_SKIP() << "pvpython not installed (Debian package paraview): skipped"; \
-    if (!can_render()) GTEST_SKIP() << "no X display and no xvfb-run (Debian package xvfb): skipped";   \
+    if (!can_render()) GTEST_SKIP() << "no X display and no Xvfb (Debian package xvfb): skipped";       \
+    if (!std::getenv("DISPLAY")) {                                                                      \
+      ASSERT_TRUE(VirtualDisplay::instance().ok()) << "Xvfb did not start";                             \
+    }                                                                                                   \
   } while (0)
 
 TEST(RunParaview, FrameOpensWithItsFieldsAndRendersItsGrainsColouredByVelocityAtItsTime) {
@@ -137,7 +140,7 @@ TEST(RunParaview, FrameOpensWithItsFieldsAndRendersItsGrainsColouredByVelocityAt
   // The colour range below tells frame 1 from frame 0 only if their speeds differ (by g * 0.05 s).
   ASSERT_GT(t.speed_min - t.frame0_speed_min, 0.1);
   const ScriptResult res = run_script("frame.png", "--color-by velocity");
-  if (res.x_refused) GTEST_SKIP() << "the X server refused pvpython three times: render not checked";
+  ASSERT_FALSE(res.x_refused) << "the X server refused pvpython three times:\n" << read_text_file(res.log);
   std::ostringstream out;
   for (const auto& l : res.lines) out << l << '\n';
   const std::string n = std::to_string(t.grains);
@@ -164,7 +167,7 @@ TEST(RunParaview, RenderWithTooFewGrainPixelsFails) {
   const TinyRun& t = tiny_run();
   ASSERT_TRUE(t.ok) << "the tiny run did not produce two frames in " << t.dir.path;
   const ScriptResult res = run_script("sparse.png", "--min-grain-pixels 0.5");
-  if (res.x_refused) GTEST_SKIP() << "the X server refused pvpython three times: render not checked";
+  ASSERT_FALSE(res.x_refused) << "the X server refused pvpython three times:\n" << read_text_file(res.log);
   EXPECT_NE(res.line_starting("checks ok: "), "") << res.log;
   EXPECT_EQ(res.line_starting("ok: "), "") << res.log;
   EXPECT_NE(res.line_starting("PNG " + t.dir.file("sparse.png") + ": only "), "") << res.log;
@@ -182,7 +185,7 @@ TEST(RunParaview, DefaultReaderAndRepresentationDrawEveryGrainAsAPoint) {
   const TinyRun& t = tiny_run();
   ASSERT_TRUE(t.ok) << "the tiny run did not produce two frames in " << t.dir.path;
   const ScriptResult res = run_script("cells.png", "--draw cells");
-  if (res.x_refused) GTEST_SKIP() << "the X server refused pvpython three times: render not checked";
+  ASSERT_FALSE(res.x_refused) << "the X server refused pvpython three times:\n" << read_text_file(res.log);
   const std::string n = std::to_string(t.grains);
   EXPECT_NE(res.line_starting("checks ok: " + n + " points and " + n + " cells"), "") << res.log;
   const std::string ok = res.line_starting("ok: ");
@@ -230,7 +233,7 @@ TEST(RunParaview, FramesWithoutConnectivityAreRefusedAsCellLess) {
   ASSERT_EQ(xdmf.find("vertex_index"), std::string::npos);
   std::ofstream(t.dir.file("out/old.xdmf")) << xdmf;
   const ScriptResult res = run_script("old.png", "--draw cells", "old.xdmf");
-  if (res.x_refused) GTEST_SKIP() << "the X server refused pvpython three times: render not checked";
+  ASSERT_FALSE(res.x_refused) << "the X server refused pvpython three times:\n" << read_text_file(res.log);
   const std::string n = std::to_string(t.grains);
   EXPECT_NE(res.line_starting("frame at t = 0.05 has " + n + " points but 0 cells"), "") << res.log;
   EXPECT_EQ(res.line_starting("ok: "), "") << res.log;
