@@ -4,4 +4,5 @@
 namespace hf::bench {
 int broadphase_main(int argc, char** argv);
 int step_main(int argc, char** argv);
+int stream_main(int argc, char** argv);
 }  // namespace hf::bench
