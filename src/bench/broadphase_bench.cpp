@@ -14,11 +14,11 @@
 #include <vector>
 
 #include "bench/benchmarks.hpp"
+#include "bench/box_walls.hpp"
 #include "bench/packing_generator.hpp"
 #include "broadphase/broadphase.hpp"
 #include "broadphase/neighbor_list.hpp"
 #include "sim/simulation.hpp"
-#include "walls/plane_wall.hpp"
 
 namespace po = boost::program_options;
 
@@ -149,16 +149,6 @@ void search_rows(const Options& opt, const Packing& p, double cov, std::vector<R
   }
 }
 
-// Five plane walls (floor and sides, top open) around the packing's box.
-void add_box_walls(Simulation& sim, const Packing& p, bool with_floor) {
-  const Vec3 lo = p.box_min, hi = p.box_max;
-  if (with_floor) sim.add_wall(std::make_unique<PlaneWall>("floor", lo, Vec3(0, 0, 1)));
-  sim.add_wall(std::make_unique<PlaneWall>("x-", lo, Vec3(1, 0, 0)));
-  sim.add_wall(std::make_unique<PlaneWall>("x+", hi, Vec3(-1, 0, 0)));
-  sim.add_wall(std::make_unique<PlaneWall>("y-", lo, Vec3(0, 1, 0)));
-  sim.add_wall(std::make_unique<PlaneWall>("y+", hi, Vec3(0, -1, 0)));
-}
-
 SimulationSettings step_settings(const Particles& g, const std::string& strategy, const Packing& p, double skin) {
   SimulationSettings s;
   s.skin = skin;
@@ -194,7 +184,7 @@ void step_rows(const Options& opt, std::vector<Row>& rows, std::ostream& log) {
     auto s = step_settings(p.grains, "grid", p, opt.skin);
     s.drag = 2.0;  // 1/time: damps the fall into the box, filling only
     Simulation sim(p.grains, s);
-    add_box_walls(sim, p, true);
+    add_box_walls(sim, p.box_min, p.box_max, true);
     sim.advance(static_cast<std::uint64_t>(opt.settle_steps));
     settled = sim.grains();
     log << "  settled: kinetic energy per grain " << sim.grains().kinetic_energy() / settled.size() << ", t = "
@@ -214,7 +204,7 @@ void step_rows(const Options& opt, std::vector<Row>& rows, std::ostream& log) {
     row->stepped = true;
     auto s = step_settings(settled, strategy, p, opt.skin);
     Simulation settled_sim(settled, s);
-    add_box_walls(settled_sim, p, true);
+    add_box_walls(settled_sim, p.box_min, p.box_max, true);
     const StepResult a = run_steps(settled_sim, opt.measure_steps);
     row->settled_step_ms = a.step_ms;
     row->settled_share = a.share;
@@ -227,7 +217,7 @@ void step_rows(const Options& opt, std::vector<Row>& rows, std::ostream& log) {
     for (auto& v : start.velocity) v.z() -= 3.0;
     s.removal_z = p.box_min.z() - 0.5;
     Simulation discharge(start, s);
-    add_box_walls(discharge, p, false);
+    add_box_walls(discharge, p.box_min, p.box_max, false);
     const StepResult b = run_steps(discharge, opt.discharge_steps);
     row->discharge_step_ms = b.step_ms;
     row->discharge_share = b.share;

@@ -205,6 +205,9 @@ void Simulation::build_pairs(const Particles& at) {
   for (std::size_t g = 0; g < grains_.size(); ++g) position_radius_[g] = {grains_.position[g], grains_.radius[g]};
   pairs_valid_ = true;
   stats_.pairs = pairs_.size();
+  stats_.crossing_pairs = pairs_.crossing_sums.size();
+  stats_.wall_candidates = 0;
+  for (const auto& wc : wall_contacts_) stats_.wall_candidates += wc.candidates.grain.size();
 }
 
 void Simulation::compute_forces(double half_kick) {

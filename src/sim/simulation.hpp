@@ -32,6 +32,8 @@ struct SimulationSettings {
 struct SimulationStats {
   std::uint64_t rebuilds = 0;
   std::size_t pairs = 0;          // candidate pairs in the current list
+  std::size_t crossing_pairs = 0;   // of those, pairs whose j is in a later block (one slot each)
+  std::size_t wall_candidates = 0;  // grain-wall candidates of the current list, all walls
   std::size_t touching = 0;       // grain-grain contacts at the last force evaluation
   std::size_t wall_touching = 0;  // grain-wall contacts at the last force evaluation
   double broadphase_seconds = 0;  // wall-clock spent rebuilding pair lists
