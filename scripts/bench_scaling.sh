@@ -37,12 +37,13 @@ print('\n| threads | N | runs | median ns/grain-step | ratio to 50k | peak RSS/N
       'contacts/N | bytes/grain-step | GB/s | fraction of triad best |')
 print('|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|')
 for t in sorted({r['threads'] for r in rows}, key=int):
-    base = None
-    for n in sorted({r['grains'] for r in rows}, key=int):
+    ns_of = lambda n: st.median(float(r['ns_per_grain_step']) for r in rows if r['threads'] == t and r['grains'] == n)
+    grains = sorted({r['grains'] for r in rows}, key=int)
+    base = ns_of('50000' if '50000' in grains else grains[0])  # the issue's ratios are to 50k
+    for n in grains:
         sel = [r for r in rows if r['threads'] == t and r['grains'] == n]
         med = lambda key: st.median(float(r[key]) for r in sel)
         ns_gs = med('ns_per_grain_step')
-        base = base or ns_gs
         b = med('bytes_per_grain_step')
         gbs = b / ns_gs  # bytes per ns = GB/s
         print(f"| {t} | {n} | {len(sel)} | {ns_gs:.1f} | {ns_gs / base:.2f} | {med('peak_rss_bytes_per_grain'):.0f} | "
