@@ -9,8 +9,17 @@
 #include "core/log.hpp"
 #include "core/number_text.hpp"
 #include "io/io_error.hpp"
+#include "sim/pile_measure.hpp"
 
 namespace hf {
+
+namespace {
+double fastest_speed(const Particles& g) {
+  double v2 = 0;
+  for (const Vec3& v : g.velocity) v2 = std::max(v2, v.squaredNorm());
+  return std::sqrt(v2);
+}
+}  // namespace
 
 FillSettings fill_settings_from_config(const Config& c) {
   FillSettings f;
@@ -122,6 +131,8 @@ FillResult run_fill(const std::vector<double>& diameter, const Hopper& hopper, d
 
   // Do not judge the energy before the highest grain can have landed (all start at rest).
   const double g = settings.gravity.norm();
+  const std::uint64_t history_every =
+      std::max<std::uint64_t>(1, std::llround(0.25 / (r.dt * static_cast<double>(fill.check_every))));
   const double t_land = std::sqrt(2 * (lattice_top + d_max) / std::max(g, 1e-300));
   // Energy checks every check_every steps and checkpoints every checkpoint_every, both counted
   // from step 0, so a resumed fill checks where the uninterrupted one does. At a step with both,
@@ -134,6 +145,10 @@ FillResult run_fill(const std::vector<double>& diameter, const Hopper& hopper, d
     if (next % fill.check_every == 0) {
       r.ke_per_grain = sim.grains().kinetic_energy() / static_cast<double>(n);
       if (progress) progress(sim.time(), r.ke_per_grain, n, sim.step_count());
+      // The settling history, about every 0.25 of fill time: what the criterion waits for.
+      if ((next / fill.check_every) % history_every == 0)
+        log_info("fill: t = " + fmt(sim.time()) + ", kinetic energy per grain " + fmt(r.ke_per_grain) +
+                 ", fastest grain " + fmt(fastest_speed(sim.grains())));
       if (sim.time() > t_land && r.ke_per_grain < fill.ke_threshold) break;
       if (sim.time() > fill.max_time)
         throw ConfigError("config: fill.max_time = '" + fmt(fill.max_time) +
@@ -160,6 +175,9 @@ FillResult run_fill(const std::vector<double>& diameter, const Hopper& hopper, d
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<std::uint32_t>(k);
   std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return s.id[x] < s.id[y]; });
   for (std::size_t k = 0; k < s.size(); ++k) r.pile_top = std::max(r.pile_top, s.position[k].z() + s.radius[k]);
+  const PileMeasure pile = measure_pile(s, hopper);
+  r.solid_fraction = pile.solid_fraction;
+  r.surface = pile.surface;
   for (auto k : order) {
     if (s.position[k].z() + s.radius[k] > hopper.top()) {
       ++r.trimmed;
@@ -171,7 +189,9 @@ FillResult run_fill(const std::vector<double>& diameter, const Hopper& hopper, d
   log_info("fill: settled after " + fmt(r.time) + " time units (" + std::to_string(r.steps) + " steps, " +
            fmt(r.wall_seconds) + " s), kinetic energy per grain " + fmt(r.ke_per_grain) + "; pile top " +
            fmt(r.pile_top) + ", " + std::to_string(r.trimmed) + " grains above the inlet z = " + fmt(hopper.top()) +
-           " removed, " + std::to_string(r.grains.size()) + " left");
+           " removed, " + std::to_string(r.grains.size()) + " left; solid fraction " + fmt(r.solid_fraction) +
+           " in 0.1 H..0.8 H, surface " + fmt(r.surface) + " (median of " + std::to_string(pile.columns) +
+           " columns), fastest grain " + fmt(fastest_speed(s)));
   if (r.pile_top < hopper.top() - 2 * d_max)
     log_warning("fill: the settled pile ends at z = " + fmt(r.pile_top) + ", below the inlet hopper.height = " +
                 fmt(hopper.top()) + ": more grains (sample.grains) would fill the hopper to its inlet");

@@ -53,6 +53,8 @@ struct FillResult {
   double ke_per_grain = 0;     // at the end
   std::size_t trimmed = 0;     // grains removed above the inlet
   double pile_top = 0;         // highest grain top before trimming
+  double solid_fraction = 0;   // of the settled pile before trimming (sim/pile_measure.hpp)
+  double surface = 0;          // its free surface's median level before trimming
   double wall_seconds = 0;      // with the invocations before a resume
 };
 

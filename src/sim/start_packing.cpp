@@ -74,6 +74,8 @@ std::optional<FillState> fill_hopper(const FillContext& ctx, const std::string& 
       {"fill.ke_per_grain", fmt(fr.ke_per_grain)},
       {"fill.trimmed", std::to_string(fr.trimmed)},
       {"fill.pile_top", fmt(fr.pile_top)},
+      {"fill.solid_fraction", fmt(fr.solid_fraction)},
+      {"fill.surface", fmt(fr.surface)},
       {"fill.wall_seconds", fmt(fr.wall_seconds)},
       {"fill.sampled_grains", std::to_string(spec.grains)},
       {"fill.sampled_mean", fmt(sample.realised_mean)},
