@@ -95,7 +95,7 @@ const std::vector<ConfigKey>& Config::schema() {
       real_key("contact.wall_friction", "0.4", 0, 10, Closed, "grain-wall Coulomb friction coefficient (dimensionless)"),
       real_key("time.dt", "1e-5", 0, kInf, MinOpen, "time step of the discharge (simulated time; D = 1, g = 10)"),
       real_key("time.duration", "10", 0, kInf, Closed, "simulated time after the opening of the outlet"),
-      real_key("fill.dt", "1e-4", 0, kInf, MinOpen, "time step of the filling stage"),
+      real_key("fill.dt", "1.4e-4", 0, kInf, MinOpen, "time step of the filling stage (lowered to half the stability limit of the lightest grain when beyond it)"),
       real_key("fill.damping", "0.2", 0, kInf, Closed, "viscous drag rate per unit mass during filling only (1/time)"),
       real_key("fill.ke_threshold", "1e-3", 0, kInf, MinOpen, "kinetic energy per grain below which the packing counts as settled"),
       real_key("fill.max_time", "50", 0, kInf, MinOpen, "longest simulated filling time before giving up"),

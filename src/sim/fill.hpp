@@ -26,7 +26,11 @@ inline constexpr double kFillLatticeSpacing = 1.02;
 inline constexpr double kFillLatticeClearance = 0.51;
 
 struct FillSettings {
-  double dt = 1e-4;            // fill.dt; reduced to half the stability limit when beyond it
+  // fill.dt; reduced to half the stability limit when beyond it. 1.4e-4 sits just below half the
+  // limit of the lightest grain of a uniform COV 0.4 sample at kn = kt = 1e5 (1.47e-4), and settles
+  // the reference in 26 % fewer steps than the former 1e-4 within the fill's tolerance
+  // (docs/BENCHMARKS.md "The fill's cost").
+  double dt = 1.4e-4;
   double damping = 0.2;        // fill.damping: drag rate (1/time)
   double ke_threshold = 1e-3;  // fill.ke_threshold: per grain
   double max_time = 50;        // fill.max_time
