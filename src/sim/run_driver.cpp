@@ -171,7 +171,7 @@ ResumePoint find_resume_point(const Config& c, bool resume, const std::string& c
     // bit, from the fill's packing: it starts over. Any other file is the user's, never replaced.
     if (!written_with(out, c))
       throw ConfigError("config: output.file = '" + out + "': --resume found no checkpoint '" + ckpt_path +
-                        "' and a run file of another config; remove the run file (and run.xdmf) to start over, or "
+                        "' and a run file not written with this config (or unreadable); remove the run file (and run.xdmf) to start over, or "
                         "choose another --out");
     log_warning(out + ": no checkpoint of its discharge yet (stopped before the first): the discharge starts over");
     const std::string xdmf = xdmf_path_for(out);
