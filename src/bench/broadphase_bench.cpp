@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_options.hpp"
 #include "bench/benchmarks.hpp"
 #include "bench/box_walls.hpp"
 #include "bench/packing_generator.hpp"
@@ -28,12 +29,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
 
 template <class T>
 std::vector<T> parse_list(const std::string& key, const std::string& text) {

@@ -13,6 +13,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "bench/bench_options.hpp"
 #include "bench/benchmarks.hpp"
 #include "bench/box_walls.hpp"
 #include "bench/memory_usage.hpp"
@@ -29,24 +30,6 @@ namespace hf::bench {
 namespace {
 
 constexpr std::size_t kMaxGrains = 10'000'000;
-
-std::vector<int> parse_int_list(const std::string& s) {
-  std::vector<int> out;
-  std::stringstream ss(s);
-  for (std::string item; std::getline(ss, item, ',');) {
-    std::size_t used = 0;
-    const int t = std::stoi(item, &used);
-    if (used != item.size() || t < 1 || t > 256) throw std::invalid_argument(item);
-    out.push_back(t);
-  }
-  if (out.empty()) throw std::invalid_argument(s);
-  return out;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 
 // The grains, their walls and the broadphase's world box: what a timed run starts from.
 struct Scene {
@@ -188,7 +171,7 @@ int step_main(int argc, char** argv) {
   }
   std::vector<int> threads;
   try {
-    threads = parse_int_list(threads_list);
+    threads = parse_thread_counts(threads_list);
   } catch (const std::exception&) {
     std::cerr << "hopperflow bench step: --threads '" << threads_list << "': comma-separated counts in [1, 256], e.g. 1,2\n";
     return 2;

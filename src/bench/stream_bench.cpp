@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_options.hpp"
 #include "bench/benchmarks.hpp"
 #include "bench/stream_triad.hpp"
 
@@ -22,35 +23,8 @@ namespace hf::bench {
 namespace {
 
 constexpr double kScalar = 3.0;  // STREAM's
-constexpr int kMaxThreads = 256;
 constexpr std::size_t kMaxArrayMiB = 4096;
 constexpr int kMaxRepeats = 1000;
-
-std::vector<int> parse_threads(const std::string& text) {
-  std::vector<int> out;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');) {
-    std::size_t used = 0;
-    int t = 0;
-    try {
-      t = std::stoi(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (item.empty() || used != item.size() || t < 1 || t > kMaxThreads)
-      throw std::invalid_argument("--threads = '" + text + "': '" + item + "' is not a count in [1, " +
-                                  std::to_string(kMaxThreads) + "]; e.g. 1,2");
-    out.push_back(t);
-  }
-  if (out.empty()) throw std::invalid_argument("--threads = '" + text + "': empty; e.g. 1,2");
-  return out;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
 
 }  // namespace
 
@@ -88,7 +62,7 @@ int stream_main(int argc, char** argv) {
                                   std::to_string(kMaxRepeats) + "]");
     if (format != "table" && format != "csv")
       throw std::invalid_argument("--format = '" + format + "': accepted table | csv");
-    threads = parse_threads(threads_text);
+    threads = parse_thread_counts(threads_text);
   } catch (const std::exception& e) {
     std::cerr << "hopperflow bench stream: " << e.what() << "\n";
     return 2;
