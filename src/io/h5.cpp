@@ -1,5 +1,6 @@
 #include "io/h5.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace hf::h5 {
@@ -7,22 +8,38 @@ namespace hf::h5 {
 void quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
 namespace {
-herr_t innermost(unsigned n, const H5E_error2_t* e, void* out) {
-  if (n == 0 && e->desc) *static_cast<std::string*>(out) = e->desc;
+// The stack from the API call down to where HDF5 found the fault: the first says what failed
+// ("unable to open file"), the last why ("truncated file: eof = ...").
+struct Causes {
+  std::string first, last;
+};
+herr_t collect_causes(unsigned n, const H5E_error2_t* e, void* out) {
+  auto* c = static_cast<Causes*>(out);
+  if (!e->desc) return 0;
+  if (n == 0) c->first = e->desc;
+  c->last = e->desc;
   return 0;
 }
 }  // namespace
 
 void fail(const std::string& file, const std::string& what) {
-  std::string detail;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, innermost, &detail);
+  Causes c;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, collect_causes, &c);
   H5Eclear2(H5E_DEFAULT);
+  std::string detail = c.first;
+  if (!c.last.empty() && c.last != c.first) detail += " (" + c.last + ")";
   throw IoError(file + ": " + what + (detail.empty() ? "" : ": " + detail));
 }
 
 hid_t check(hid_t v, const std::string& file, const std::string& what) {
   if (v < 0) fail(file, what);
   return v;
+}
+
+Id create_checksummed_file(const std::string& path) {
+  Id fapl(check(H5Pcreate(H5P_FILE_ACCESS), path, "file access list"), H5Pclose);
+  if (H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST) < 0) fail(path, "file format bounds");
+  return Id(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), path, "creating"), H5Fclose);
 }
 
 bool exists(hid_t loc, const std::string& path) {
@@ -59,16 +76,35 @@ Id open_dataset(hid_t loc, const std::string& name, const std::string& file) {
   return Id(check(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), file, "opening dataset " + name), H5Dclose);
 }
 
-void write_string_attr(hid_t obj, const std::string& name, const std::string& value, const std::string& file) {
+namespace {
+Id string_type(const std::string& value, Text text, const std::string& file) {
   Id type(check(H5Tcopy(H5T_C_S1), file, "string type"), H5Tclose);
-  H5Tset_size(type, H5T_VARIABLE);
+  if (text == Text::Variable) {
+    H5Tset_size(type, H5T_VARIABLE);
+  } else {
+    if (value.find('\0') != std::string::npos) throw IoError(file + ": a fixed-length string holds a NUL byte");
+    H5Tset_size(type, std::max<std::size_t>(1, value.size()));  // HDF5 has no string of size 0
+    H5Tset_strpad(type, H5T_STR_NULLPAD);
+  }
   H5Tset_cset(type, H5T_CSET_UTF8);
+  return type;
+}
+// What H5Awrite / H5Dwrite take for a string of `type`: a pointer to the pointer, or the bytes.
+const void* string_buffer(const std::string& value, Text text, const char*& p) {
+  p = value.c_str();
+  return text == Text::Variable ? static_cast<const void*>(&p) : static_cast<const void*>(p);
+}
+}  // namespace
+
+void write_string_attr(hid_t obj, const std::string& name, const std::string& value, const std::string& file,
+                       Text text) {
+  Id type = string_type(value, text, file);
   Id space(check(H5Screate(H5S_SCALAR), file, "scalar space"), H5Sclose);
   if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
   Id attr(check(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), file, "creating attribute " + name),
           H5Aclose);
-  const char* p = value.c_str();
-  if (H5Awrite(attr, type, &p) < 0) fail(file, "writing attribute " + name);
+  const char* p = nullptr;
+  if (H5Awrite(attr, type, string_buffer(value, text, p)) < 0) fail(file, "writing attribute " + name);
 }
 
 namespace {
@@ -98,31 +134,38 @@ std::string read_string_attr(hid_t obj, const std::string& name, const std::stri
   return read_string_attr_id(attr, name, file);
 }
 
-void write_string_dataset(hid_t loc, const std::string& name, const std::string& value, const std::string& file) {
-  Id type(check(H5Tcopy(H5T_C_S1), file, "string type"), H5Tclose);
-  H5Tset_size(type, H5T_VARIABLE);
-  H5Tset_cset(type, H5T_CSET_UTF8);
+void write_string_dataset(hid_t loc, const std::string& name, const std::string& value, const std::string& file,
+                          Text text) {
+  Id type = string_type(value, text, file);
   Id space(check(H5Screate(H5S_SCALAR), file, "scalar space"), H5Sclose);
   Id ds(check(H5Dcreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), file,
               "creating dataset " + name),
         H5Dclose);
-  const char* p = value.c_str();
-  if (H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p) < 0) fail(file, "writing dataset " + name);
+  const char* p = nullptr;
+  if (H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, string_buffer(value, text, p)) < 0)
+    fail(file, "writing dataset " + name);
 }
 
 std::string read_string_dataset(hid_t loc, const std::string& name, const std::string& file) {
   Id ds = open_dataset(loc, name, file);
   Id ftype(check(H5Dget_type(ds), file, "type of " + name), H5Tclose);
-  if (H5Tget_class(ftype) != H5T_STRING || H5Tis_variable_str(ftype) <= 0)
-    throw IoError(file + ": dataset " + name + " is not a variable-length string");
+  if (H5Tget_class(ftype) != H5T_STRING) throw IoError(file + ": dataset " + name + " is not a string");
   Id mtype(check(H5Tcopy(H5T_C_S1), file, "string type"), H5Tclose);
-  H5Tset_size(mtype, H5T_VARIABLE);
   H5Tset_cset(mtype, H5Tget_cset(ftype));
-  char* p = nullptr;
-  if (H5Dread(ds, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p) < 0) fail(file, "reading dataset " + name);
-  std::string s = p ? p : "";
-  H5free_memory(p);
-  return s;
+  if (H5Tis_variable_str(ftype) > 0) {
+    H5Tset_size(mtype, H5T_VARIABLE);
+    char* p = nullptr;
+    if (H5Dread(ds, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p) < 0) fail(file, "reading dataset " + name);
+    std::string s = p ? p : "";
+    H5free_memory(p);
+    return s;
+  }
+  const std::size_t size = H5Tget_size(ftype);
+  H5Tset_size(mtype, size);
+  H5Tset_strpad(mtype, H5T_STR_NULLPAD);
+  std::string buf(size, '\0');
+  if (H5Dread(ds, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0) fail(file, "reading dataset " + name);
+  return std::string(buf.c_str());
 }
 
 namespace {

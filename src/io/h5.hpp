@@ -1,7 +1,7 @@
 #pragma once
 // Thin RAII layer over the HDF5 C API shared by the run file and the checkpoint.
 // Every failure throws hf::IoError with the file name, what was being done and the
-// innermost message of HDF5's error stack (HDF5's own printing is switched off:
+// outermost and innermost messages of HDF5's error stack (HDF5's own printing is switched off:
 // library code never prints).
 #include <hdf5.h>
 
@@ -52,21 +52,30 @@ class Id {
 
 // Silences HDF5's automatic error printing for this thread (idempotent).
 void quiet();
-// Throws IoError("<file>: <what>: <HDF5's innermost message>").
+// Throws IoError("<file>: <what>: <HDF5's outermost message> (<its innermost>)").
 [[noreturn]] void fail(const std::string& file, const std::string& what);
 // Returns v, or throws when v < 0.
 hid_t check(hid_t v, const std::string& file, const std::string& what);
+
+// Creates (truncates) a file whose metadata carry HDF5's own checksums (superblock v2 and newer
+// object headers, HDF5 1.8 and later), so that a flipped bit there fails the read, not the reader.
+Id create_checksummed_file(const std::string& path);
 
 bool exists(hid_t loc, const std::string& path);  // every component of path exists
 Id open_group(hid_t loc, const std::string& name, const std::string& file);
 Id create_group(hid_t loc, const std::string& name, const std::string& file);
 Id open_dataset(hid_t loc, const std::string& name, const std::string& file);
 
-// Attributes: scalar strings are variable-length UTF-8; both kinds are read.
-void write_string_attr(hid_t obj, const std::string& name, const std::string& value, const std::string& file);
+// Strings are written variable-length or fixed-length UTF-8; both kinds are read. Variable-length
+// strings live in HDF5's global heap, which has no checksum and which HDF5 1.10 can loop on when
+// its bytes are damaged: files that must detect damage (checkpoints, packings) write Fixed.
+enum class Text { Variable, Fixed };
+void write_string_attr(hid_t obj, const std::string& name, const std::string& value, const std::string& file,
+                       Text text = Text::Variable);
 std::string read_string_attr(hid_t obj, const std::string& name, const std::string& file);
-// Scalar variable-length UTF-8 string datasets (for text too long for an attribute).
-void write_string_dataset(hid_t loc, const std::string& name, const std::string& value, const std::string& file);
+// Scalar string datasets (for text too long for an attribute).
+void write_string_dataset(hid_t loc, const std::string& name, const std::string& value, const std::string& file,
+                          Text text = Text::Variable);
 std::string read_string_dataset(hid_t loc, const std::string& name, const std::string& file);
 void write_double_attr(hid_t obj, const std::string& name, double value, const std::string& file);
 double read_double_attr(hid_t obj, const std::string& name, const std::string& file);
