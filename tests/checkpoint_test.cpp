@@ -11,6 +11,9 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <iostream>
+#include <iterator>
+#include <map>
 #include <numbers>
 
 #include "contact/tangential_history.hpp"
@@ -23,6 +26,27 @@ namespace fs = std::filesystem;
 template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+template <class V>
+bool same_arrays(const std::map<std::string, std::vector<V>>& a, const std::map<std::string, std::vector<V>>& b) {
+  if (a.size() != b.size()) return false;
+  for (const auto& [k, v] : a)
+    if (!b.count(k) || !same_bits(v, b.at(k))) return false;
+  return true;
+}
+
+// Every field, every double bit for bit (NaN payloads and signed zeros included).
+bool same_checkpoint(const hf::Checkpoint& a, const hf::Checkpoint& b) {
+  const hf::Particles &p = a.particles, &q = b.particles;
+  return std::memcmp(&a.time, &b.time, sizeof(double)) == 0 && a.step == b.step && a.stage == b.stage &&
+         a.config_ini == b.config_ini && p.next_id == q.next_id && same_bits(p.position, q.position) &&
+         same_bits(p.velocity, q.velocity) && same_bits(p.angular_velocity, q.angular_velocity) &&
+         same_bits(p.force, q.force) && same_bits(p.torque, q.torque) && same_bits(p.radius, q.radius) &&
+         same_bits(p.mass, q.mass) && same_bits(p.inv_mass, q.inv_mass) && same_bits(p.inv_inertia, q.inv_inertia) &&
+         p.id == q.id && a.history_keys == b.history_keys && same_bits(a.history_values, b.history_values) &&
+         a.extra == b.extra && same_arrays(a.real_arrays, b.real_arrays) && same_arrays(a.int_arrays, b.int_arrays) &&
+         same_arrays(a.vec3_arrays, b.vec3_arrays);
 }
 
 hf::Checkpoint sample_checkpoint() {
@@ -60,36 +84,61 @@ TEST(Checkpoint, RoundTripIsBitExact) {
   const hf::Checkpoint a = sample_checkpoint();
   hf::write_checkpoint(path, a);
   const hf::Checkpoint b = hf::read_checkpoint(path);
-  EXPECT_EQ(std::memcmp(&a.time, &b.time, sizeof(double)), 0);
-  EXPECT_EQ(b.step, a.step);
-  EXPECT_EQ(b.stage, a.stage);
-  EXPECT_EQ(b.config_ini, a.config_ini);
+  EXPECT_TRUE(same_checkpoint(a, b));
   EXPECT_EQ(b.particles.next_id, 6u);
-  EXPECT_EQ(b.particles.next_id, a.particles.next_id);
   EXPECT_EQ(b.particles.size(), 5u);
-  EXPECT_TRUE(same_bits(b.particles.position, a.particles.position));
-  EXPECT_TRUE(same_bits(b.particles.velocity, a.particles.velocity));
-  EXPECT_TRUE(same_bits(b.particles.angular_velocity, a.particles.angular_velocity));
-  EXPECT_TRUE(same_bits(b.particles.force, a.particles.force));
-  EXPECT_TRUE(same_bits(b.particles.torque, a.particles.torque));
-  EXPECT_TRUE(same_bits(b.particles.radius, a.particles.radius));
-  EXPECT_TRUE(same_bits(b.particles.mass, a.particles.mass));
-  EXPECT_TRUE(same_bits(b.particles.inv_mass, a.particles.inv_mass));
-  EXPECT_TRUE(same_bits(b.particles.inv_inertia, a.particles.inv_inertia));
-  EXPECT_EQ(b.particles.id, a.particles.id);
-  EXPECT_EQ(b.history_keys, a.history_keys);
-  EXPECT_TRUE(same_bits(b.history_values, a.history_values));
-  EXPECT_EQ(b.extra, a.extra);
-  ASSERT_EQ(b.real_arrays.size(), 2u);
-  EXPECT_TRUE(same_bits(b.real_arrays.at("accumulator"), a.real_arrays.at("accumulator")));  // NaN payload too
-  EXPECT_TRUE(b.real_arrays.at("empty").empty());
-  EXPECT_EQ(b.int_arrays, a.int_arrays);
-  ASSERT_EQ(b.vec3_arrays.size(), 1u);
-  EXPECT_TRUE(same_bits(b.vec3_arrays.at("wall_shear"), a.vec3_arrays.at("wall_shear")));
+  ASSERT_EQ(b.real_arrays.size(), 2u);  // "empty" too, and the NaN payload of "accumulator"
   // A grain added after the restore gets the id the original would have given.
   hf::Particles q = b.particles;
   q.add(hf::Vec3::Zero(), 1.0);
   EXPECT_EQ(q.id.back(), 6u);
+}
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+void write_bytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+// One bit flipped at every byte of a checkpoint in turn: each read either refuses the file with an
+// IoError naming it, or (a bit in space the file does not use) gives back the checkpoint exactly.
+// Never a different state, never a crash.
+TEST(Checkpoint, EveryFlippedBitIsRefusedOrHarmless) {
+  TempDir tmp;
+  const auto path = (tmp.path / "state.h5").string();
+  hf::Checkpoint a = sample_checkpoint();
+  a.config_ini = "[hopper]\nangle = 60\n";  // a small file, so that every byte can be tried
+  hf::write_checkpoint(path, a);
+  const std::string sound = file_bytes(path);
+  std::size_t refused = 0, harmless = 0;
+  for (std::size_t at = 0; at < sound.size(); ++at) {
+    std::string damaged = sound;
+    damaged[at] = static_cast<char>(damaged[at] ^ (1 << (at % 8)));
+    write_bytes(path, damaged);
+    try {
+      const hf::Checkpoint b = hf::read_checkpoint(path);
+      EXPECT_TRUE(same_checkpoint(a, b)) << "a flip at byte " << at << " of " << sound.size() << " was loaded";
+      ++harmless;
+    } catch (const hf::IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      ++refused;
+    }
+  }
+  std::cout << sound.size() << " bytes: " << refused << " flips refused, " << harmless << " in unused space\n";
+  EXPECT_GT(refused, sound.size() / 2);
+}
+
+TEST(Checkpoint, TruncatedCheckpointIsRefused) {
+  TempDir tmp;
+  const auto path = (tmp.path / "state.h5").string();
+  hf::write_checkpoint(path, sample_checkpoint());
+  const std::string sound = file_bytes(path);
+  for (std::size_t k = 0; k < 16; ++k) {
+    write_bytes(path, sound.substr(0, sound.size() * k / 16));
+    EXPECT_THROW(hf::read_checkpoint(path), hf::IoError) << "cut to " << k << "/16";
+  }
 }
 
 TEST(Checkpoint, EmptyStateRoundTrips) {
@@ -107,18 +156,24 @@ TEST(Checkpoint, EmptyStateRoundTrips) {
 TEST(Checkpoint, ReplacingIsAtomicAndLeavesNoTemporary) {
   TempDir tmp;
   const auto path = (tmp.path / "state.h5").string();
+  const auto previous = (tmp.path / "state.previous.h5").string();
+  EXPECT_EQ(hf::previous_checkpoint_path(path), previous);
   hf::Checkpoint a = sample_checkpoint();
+  const double first_time = a.time;
   hf::write_checkpoint(path, a);
+  EXPECT_FALSE(fs::exists(previous));
   a.time = 9.5;
   a.step = 1;
-  hf::write_checkpoint(path, a);  // replaces
+  hf::write_checkpoint(path, a);  // replaces, and keeps the replaced one
   EXPECT_EQ(hf::read_checkpoint(path).time, 9.5);
-  // A write that fails leaves the previous checkpoint as it was.
+  EXPECT_EQ(hf::read_checkpoint(previous).time, first_time);
+  // A write that fails leaves both checkpoints as they were.
   hf::Checkpoint bad = a;
   bad.time = 11;
   bad.real_arrays["a/b"] = {1.0};
   EXPECT_THROW(hf::write_checkpoint(path, bad), hf::IoError);
   EXPECT_EQ(hf::read_checkpoint(path).time, 9.5);
+  EXPECT_EQ(hf::read_checkpoint(previous).time, first_time);
   hf::Checkpoint inconsistent = a;
   inconsistent.history_values.pop_back();
   EXPECT_THROW(hf::write_checkpoint(path, inconsistent), hf::IoError);
@@ -127,7 +182,9 @@ TEST(Checkpoint, ReplacingIsAtomicAndLeavesNoTemporary) {
     ++files;
     EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
   }
-  EXPECT_EQ(files, 1u);
+  EXPECT_EQ(files, 2u);
+  hf::remove_checkpoints(path);
+  EXPECT_FALSE(hf::checkpoint_exists(path));
 }
 
 // A writer SIGKILLed before its rename leaves `state.h5.tmp-PID`; the next checkpoint written

@@ -7,7 +7,9 @@
 #include <filesystem>
 
 #include "child_run.hpp"
+#include "flip_bit.hpp"
 #include "io/grain_csv.hpp"
+#include "io/io_error.hpp"
 #include "io/run_file.hpp"
 #include "same_run_file.hpp"
 #include "sim/fill_state.hpp"
@@ -42,6 +44,33 @@ TEST(PackingFile, GivesBackItsGrainsBitForBitWhateverItsKey) {
   EXPECT_EQ(back.info.at("origin.note"), "test");
   EXPECT_EQ(back.info.at("fill.key"), "0123");
   EXPECT_FALSE(read_fill_state(path, "another key", 1.0).has_value());  // a fill is reused only under its key
+}
+
+// fill.h5 carries a checksum of what it holds: a flipped bit is refused by name. A packing without
+// one (written by another program) is read as it is.
+TEST(PackingFile, AFlippedBitIsRefusedAndAPackingWithoutChecksumIsRead) {
+  TempDir dir("packing_damage");
+  write_tiny_hopper_grains(dir.path / "grains.csv");
+  const Particles grains = read_grain_csv((dir.path / "grains.csv").string());
+  const std::string damaged = dir.file("damaged.h5"), foreign = dir.file("foreign.h5");
+  hf::write_packing(damaged, grains, {{"fill.key", "0123"}}, 1.0);
+  flip_a_bit_of_dataset(damaged, "/grains/position");
+  try {
+    read_packing(damaged, 1.0);
+    ADD_FAILURE() << "a packing with a flipped bit was loaded";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find(damaged + ": damaged"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_fill_state(damaged, "0123", 1.0), IoError);
+
+  hf::write_packing(foreign, grains, {}, 1.0);
+  {
+    const hid_t f = H5Fopen(foreign.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    EXPECT_GE(H5Adelete(f, "content_checksum"), 0);
+    H5Fclose(f);
+  }
+  EXPECT_EQ(read_packing(foreign, 1.0).grains.position, grains.position);
 }
 
 TEST(PackingFile, RunFromItIsTheRunFromTheSameGrainsAsCsv) {

@@ -8,13 +8,32 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/log.hpp"
 #include "core/version.hpp"
+#include "io/content_checksum.hpp"
 #include "io/h5.hpp"
 
 namespace hf {
 namespace {
 
-constexpr const char* kFormat = "hopperflow-checkpoint-1";
+// Format 2 adds the content checksum and HDF5's own metadata checksums; format 1 files (no
+// checksum) are still read, with a warning that they cannot be verified.
+constexpr const char* kFormat = "hopperflow-checkpoint-2";
+constexpr const char* kFormatWithoutChecksum = "hopperflow-checkpoint-1";
+constexpr const char* kChecksum = "content_checksum";
+
+// Everything the reader returns, in one fixed order: what it recomputes must match what was written.
+std::string content_checksum(const Checkpoint& c) {
+  ContentChecksum sum;
+  sum.add(c.stage), sum.add(c.time), sum.add(c.step), sum.add(c.config_ini);
+  const Particles& p = c.particles;
+  sum.add(static_cast<std::uint64_t>(p.next_id));
+  sum.add(p.position), sum.add(p.velocity), sum.add(p.angular_velocity), sum.add(p.force), sum.add(p.torque);
+  sum.add(p.radius), sum.add(p.mass), sum.add(p.inv_mass), sum.add(p.inv_inertia), sum.add(p.id);
+  sum.add(c.history_keys), sum.add(c.history_values);
+  sum.add(c.extra), sum.add(c.real_arrays), sum.add(c.int_arrays), sum.add(c.vec3_arrays);
+  return sum.hex();
+}
 
 void check_name(const std::string& name, const std::string& path) {
   if (name.empty() || name.find('/') != std::string::npos || name == ".")
@@ -41,14 +60,15 @@ void fsync_path(const std::string& p, int flags) {
 }
 
 void write_file(const std::string& tmp, const std::string& path, const Checkpoint& c) {
-  h5::Id file(h5::check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), tmp, "creating"), H5Fclose);
-  h5::write_string_attr(file, "format", kFormat, path);
-  h5::write_string_attr(file, "version", version(), path);
-  h5::write_string_attr(file, "stage", c.stage, path);
+  h5::Id file = h5::create_checksummed_file(tmp);
+  h5::write_string_attr(file, "format", kFormat, path, h5::Text::Fixed);
+  h5::write_string_attr(file, kChecksum, content_checksum(c), path, h5::Text::Fixed);
+  h5::write_string_attr(file, "version", version(), path, h5::Text::Fixed);
+  h5::write_string_attr(file, "stage", c.stage, path, h5::Text::Fixed);
   h5::write_double_attr(file, "time", c.time, path);
   h5::write_u64_attr(file, "step", c.step, path);
   h5::write_u64_attr(file, "next_id", c.particles.next_id, path);
-  h5::write_string_dataset(file, "config_ini", c.config_ini, path);
+  h5::write_string_dataset(file, "config_ini", c.config_ini, path, h5::Text::Fixed);
 
   const Particles& p = c.particles;
   {
@@ -73,7 +93,7 @@ void write_file(const std::string& tmp, const std::string& path, const Checkpoin
     h5::Id g = h5::create_group(file, "extra", path);
     for (const auto& [k, v] : c.extra) {
       check_name(k, path);
-      h5::write_string_dataset(g, k, v, path);
+      h5::write_string_dataset(g, k, v, path, h5::Text::Fixed);
     }
   }
   {
@@ -108,7 +128,36 @@ void remove_temporaries_of_dead_writers(const std::string& path) {
   }
 }
 
+// The checkpoint about to be replaced becomes the previous one. A hard link keeps `path` in place
+// throughout; where the file system has none, a rename leaves a moment with only the previous
+// and the temporary on disk, which checkpoint_exists and the readers' fallback cover.
+void keep_as_previous(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(path)) return;
+  const std::string previous = previous_checkpoint_path(path);
+  std::error_code ec;
+  fs::remove(previous, ec);
+  fs::create_hard_link(path, previous, ec);
+  if (ec && std::rename(path.c_str(), previous.c_str()) != 0)
+    throw IoError(path + ": cannot keep it as " + previous + " before replacing it");
+}
+
 }  // namespace
+
+std::string previous_checkpoint_path(const std::string& path) {
+  const std::string ext = ".h5";
+  const bool h5 = path.size() > ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0;
+  return h5 ? path.substr(0, path.size() - ext.size()) + ".previous.h5" : path + ".previous";
+}
+
+bool checkpoint_exists(const std::string& path) {
+  return std::filesystem::exists(path) || std::filesystem::exists(previous_checkpoint_path(path));
+}
+
+void remove_checkpoints(const std::string& path) {
+  std::filesystem::remove(path);
+  std::filesystem::remove(previous_checkpoint_path(path));
+}
 
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
   h5::quiet();
@@ -129,6 +178,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
     throw;
   }
   fsync_path(tmp, O_RDONLY);
+  keep_as_previous(path);
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());
     throw IoError(path + ": cannot rename the new checkpoint " + tmp + " onto it");
@@ -142,7 +192,8 @@ Checkpoint read_checkpoint(const std::string& path) {
   h5::quiet();
   if (!std::filesystem::exists(path)) throw IoError(path + ": no such checkpoint");
   h5::Id file(h5::check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), path, "opening checkpoint"), H5Fclose);
-  if (H5Aexists(file, "format") <= 0 || h5::read_string_attr(file, "format", path) != kFormat)
+  const std::string format = H5Aexists(file, "format") > 0 ? h5::read_string_attr(file, "format", path) : "";
+  if (format != kFormat && format != kFormatWithoutChecksum)
     throw IoError(path + ": not a hopperflow checkpoint (no format attribute '" + std::string(kFormat) + "')");
   Checkpoint c;
   c.stage = h5::read_string_attr(file, "stage", path);
@@ -195,6 +246,14 @@ Checkpoint read_checkpoint(const std::string& path) {
     h5::Id g = h5::open_group(file, "vec3_arrays", path);
     for (const auto& name : h5::child_names(g, path)) c.vec3_arrays[name] = h5::read_vec3s(g, name, path);
   }
+  if (format == kFormatWithoutChecksum) {
+    log_warning(path + ": a checkpoint of format 1, without a checksum: read as it is, not verified");
+    return c;
+  }
+  const std::string written = h5::read_string_attr(file, kChecksum, path), read = content_checksum(c);
+  if (written != read)
+    throw IoError(path + ": damaged: what it holds sums to " + read + ", not to the " + written +
+                  " it was written with (bits changed on disk); not loaded");
   return c;
 }
 

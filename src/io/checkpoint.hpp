@@ -27,11 +27,21 @@ struct Checkpoint {
 };
 
 // Writes atomically: a temporary file beside `path` is written, closed, fsynced and renamed over
-// `path`, so `path` always holds either the previous checkpoint or this one. Throws IoError.
+// `path`, so `path` always holds either the previous checkpoint or this one. The one it replaces
+// is kept as previous_checkpoint_path(path), a fallback should the newer be damaged later.
+// Throws IoError.
 void write_checkpoint(const std::string& path, const Checkpoint& checkpoint);
 
+// run.checkpoint.h5 -> run.checkpoint.previous.h5
+std::string previous_checkpoint_path(const std::string& path);
+// Either of the two is on disk.
+bool checkpoint_exists(const std::string& path);
+// Removes both.
+void remove_checkpoints(const std::string& path);
+
 // Reads a checkpoint back exactly (every double bit for bit). Throws IoError naming the file
-// when it is missing, not a checkpoint, or inconsistent (arrays of different lengths).
+// when it is missing, not a checkpoint, inconsistent (arrays of different lengths), truncated, or
+// damaged (what it holds does not sum to the checksum it was written with).
 Checkpoint read_checkpoint(const std::string& path);
 
 }  // namespace hf

@@ -3,41 +3,45 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
 #include <sstream>
 
+#include "core/log.hpp"
+#include "io/content_checksum.hpp"
 #include "io/h5.hpp"
 #include "walls/hopper_walls.hpp"
 
 namespace hf {
 
 namespace {
-struct Fnv {
-  std::uint64_t h = 1469598103934665603ull;
-  void add(const std::string& s) {
-    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  }
-};
 bool starts(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
+
+constexpr const char* kChecksum = "content_checksum";
+
+// What read_packing returns, in one fixed order (see io/content_checksum.hpp).
+std::string packing_checksum(double density, const std::map<std::string, std::string>& info,
+                             const std::vector<double>& diameter, const std::vector<Vec3>& x,
+                             const std::vector<Vec3>& v, const std::vector<Vec3>& w) {
+  ContentChecksum sum;
+  sum.add(density), sum.add(info), sum.add(diameter), sum.add(x), sum.add(v), sum.add(w);
+  return sum.hex();
+}
 }  // namespace
 
 std::string fill_key(const Config& c) {
-  Fnv f;
+  ContentChecksum f;
   for (const auto& [k, v] : c.values()) {
     const bool counts = (starts(k, "sample.") || starts(k, "fill.") || starts(k, "hopper.") ||
                          starts(k, "contact.") || starts(k, "broadphase.") || k == "world.gravity") &&
                         k != "fill.state" && k != "hopper.removal_depth";
-    if (counts) f.add(k + "=" + v + "\n");
+    if (counts) f.add_text(k + "=" + v + "\n");
   }
   if (!c.str("hopper.mesh").empty()) {
     std::ifstream in(resolve_mesh_path(c.str("hopper.mesh")), std::ios::binary);
     std::ostringstream bytes;
     bytes << in.rdbuf();
-    f.add(bytes.str());
+    f.add_text(bytes.str());
   }
-  std::ostringstream os;
-  os << std::hex << std::setw(16) << std::setfill('0') << f.h;
-  return os.str();
+  return f.hex();
 }
 
 std::string fill_state_path(const Config& c) {
@@ -58,12 +62,16 @@ void write_packing(const std::string& path, const Particles& p, const std::map<s
   h5::quiet();
   const std::string tmp = path + ".tmp";
   {
-    h5::Id file(h5::check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), tmp, "creating"), H5Fclose);
-    h5::write_double_attr(file, "density", density, tmp);
-    for (const auto& [k, v] : info) h5::write_string_attr(file, k, v, tmp);
-    h5::Id g = h5::create_group(file, "grains", tmp);
+    if (info.count(kChecksum)) throw IoError(path + ": packing attribute '" + kChecksum + "' is the writer's own");
     std::vector<double> d(p.size());
     for (std::size_t k = 0; k < p.size(); ++k) d[k] = 2 * p.radius[k];
+    h5::Id file = h5::create_checksummed_file(tmp);
+    h5::write_double_attr(file, "density", density, tmp);
+    for (const auto& [k, v] : info) h5::write_string_attr(file, k, v, tmp, h5::Text::Fixed);
+    h5::write_string_attr(file, kChecksum,
+                          packing_checksum(density, info, d, p.position, p.velocity, p.angular_velocity), tmp,
+                          h5::Text::Fixed);
+    h5::Id g = h5::create_group(file, "grains", tmp);
     h5::write_dataset(g, "diameter", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, d.size(), 0, d.data(), tmp);
     h5::write_dataset(g, "position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, p.size(), 3, p.position.data(), tmp);
     h5::write_dataset(g, "velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, p.size(), 3, p.velocity.data(), tmp);
@@ -96,12 +104,24 @@ FillState read_packing(const std::string& path, double density) {
   const auto w = h5::read_vec3s(g, "angular_velocity", path);
   if (x.size() != d.size() || v.size() != d.size() || w.size() != d.size())
     throw IoError(path + ": /grains datasets of different lengths");
+  auto info = h5::read_all_string_attrs(file, path);
+  const auto written = info.find(kChecksum);
+  if (written != info.end()) {
+    const std::string sum = written->second;
+    info.erase(written);
+    const std::string read = packing_checksum(h5::read_double_attr(file, "density", path), info, d, x, v, w);
+    if (read != sum)
+      throw IoError(path + ": damaged: what it holds sums to " + read + ", not to the " + sum +
+                    " it was written with (bits changed on disk); not loaded");
+  } else if (info.count("fill.key")) {
+    log_warning(path + ": a fill packing written without a checksum (before format 2): read as it is, not verified");
+  }
   FillState s;
   for (std::size_t k = 0; k < d.size(); ++k) {
     if (!(d[k] > 0)) throw IoError(path + ": /grains/diameter[" + std::to_string(k) + "] is not > 0");
     s.grains.add(x[k], d[k], density, v[k], w[k]);
   }
-  s.info = h5::read_all_string_attrs(file, path);
+  s.info = std::move(info);
   return s;
 }
 

@@ -2,6 +2,9 @@
 
 #include <stdexcept>
 
+#include <filesystem>
+
+#include "core/log.hpp"
 #include "io/checkpoint.hpp"
 #include "io/io_error.hpp"
 
@@ -95,6 +98,27 @@ RunCheckpoint read_run_checkpoint(const std::string& path) {
   if (ws != c.real_arrays.end()) r.wall_seconds = single(ws->second, kWallSeconds, path);
   r.grains = std::move(c.particles);
   return r;
+}
+
+RunCheckpoint read_sound_run_checkpoint(const std::string& path) {
+  const std::string previous = previous_checkpoint_path(path);
+  std::string why = path + ": no such checkpoint";
+  if (std::filesystem::exists(path)) {
+    try {
+      return read_run_checkpoint(path);
+    } catch (const IoError& e) {
+      why = e.what();
+    }
+  }
+  if (!std::filesystem::exists(previous)) throw IoError(why + "; no previous checkpoint " + previous + " to fall back on");
+  try {
+    RunCheckpoint r = read_run_checkpoint(previous);
+    log_warning(why + "; resuming from the previous checkpoint " + previous + " (step " + std::to_string(r.step) +
+                ")");
+    return r;
+  } catch (const IoError& e) {
+    throw IoError(why + "; and the previous: " + e.what());
+  }
 }
 
 }  // namespace hf

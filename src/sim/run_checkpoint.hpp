@@ -30,5 +30,8 @@ struct RunCheckpoint {
 void write_run_checkpoint(const std::string& path, const Simulation& sim, const RunCheckpoint& meta);
 // Throws IoError naming the file when it is missing, not a checkpoint, or lacks a run field.
 RunCheckpoint read_run_checkpoint(const std::string& path);
+// The newest sound checkpoint: `path`, or where it is missing or damaged (a warning says which
+// and why), the one it replaced (io/checkpoint.hpp). Throws IoError naming both when neither reads.
+RunCheckpoint read_sound_run_checkpoint(const std::string& path);
 
 }  // namespace hf

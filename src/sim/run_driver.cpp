@@ -12,6 +12,7 @@
 #include "core/log.hpp"
 #include "core/number_text.hpp"
 #include "core/version.hpp"
+#include "io/checkpoint.hpp"
 #include "io/io_error.hpp"
 #include "io/run_file.hpp"
 #include "io/xdmf.hpp"
@@ -151,8 +152,8 @@ struct ResumePoint {
 ResumePoint find_resume_point(const Config& c, bool resume, const std::string& ckpt_path, const std::string& key) {
   const std::string out = c.str("output.file");
   ResumePoint rp;
-  if (resume && fs::exists(ckpt_path)) {
-    RunCheckpoint read = read_run_checkpoint(ckpt_path);
+  if (resume && checkpoint_exists(ckpt_path)) {
+    RunCheckpoint read = read_sound_run_checkpoint(ckpt_path);
     if (read.config_key != key)
       throw ConfigError("config: --resume: the config differs from the one of the checkpoint '" + ckpt_path +
                         "' (every key but run.threads must match); accepted: the run's own config and --set values");
@@ -176,11 +177,11 @@ ResumePoint find_resume_point(const Config& c, bool resume, const std::string& c
     log_warning(out + ": no checkpoint of its discharge yet (stopped before the first): the discharge starts over");
     const std::string xdmf = xdmf_path_for(out);
     for (const std::string& p : {out, xdmf, vertex_index_path_for(xdmf)}) fs::remove(p);
-  } else if (!resume && fs::exists(ckpt_path)) {
+  } else if (!resume && checkpoint_exists(ckpt_path)) {
     // A fill stopped under this very config continues even without --resume (a sweep restarts
     // points that have no run file that way): it ends in the same packing, bit for bit, sooner.
     try {
-      RunCheckpoint read = read_run_checkpoint(ckpt_path);
+      RunCheckpoint read = read_sound_run_checkpoint(ckpt_path);
       if (read.stage == "fill" && read.config_key == key) rp.fill = std::move(read);
     } catch (const IoError&) {
       // Not one to continue: the fill starts over and replaces it.
@@ -221,7 +222,7 @@ Discharge open_discharge(const Config& c, SimulationSettings settings, const Hop
   fs::create_directories(fs::absolute(out).parent_path());
   // A checkpoint here is the fill's (fill.h5 supersedes it) or one of an earlier run whose
   // run file is gone: a --resume must not take it for this run's.
-  fs::remove(ckpt_path);
+  remove_checkpoints(ckpt_path);
   start->provenance["run.initial_grains"] = std::to_string(d.initial_grains);
   start->provenance["run.initial_mass"] = fmt(d.initial_mass);
   start->provenance.insert(extra_provenance.begin(), extra_provenance.end());

@@ -1,0 +1,53 @@
+#pragma once
+// A 64-bit FNV-1a digest of what a file holds, fed field by field in a fixed order, so that the
+// reader recomputes it from what it read and refuses a file whose bytes changed on disk. FNV-1a
+// is not a cryptographic hash: it is here to catch torn writes and flipped bits, which it misses
+// with probability 2^-64; it is also the fill key's hash, so existing keys stay as they are.
+#include <cstdint>
+#include <iomanip>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace hf {
+
+class ContentChecksum {
+ public:
+  void add_bytes(const void* data, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < n; ++k) h_ = (h_ ^ b[k]) * 1099511628211ull;
+  }
+  // Strings and arrays carry their length, so that moving bytes between two fields changes the sum.
+  void add(const std::string& s) {
+    add_length(s.size());
+    add_bytes(s.data(), s.size());
+  }
+  void add(double v) { add_bytes(&v, sizeof v); }
+  void add(std::uint64_t v) { add_bytes(&v, sizeof v); }
+  template <class T>
+  void add(const std::vector<T>& v) {
+    add_length(v.size());
+    add_bytes(v.data(), v.size() * sizeof(T));
+  }
+  template <class V>
+  void add(const std::map<std::string, V>& m) {
+    add_length(m.size());
+    for (const auto& [k, v] : m) add(k), add(v);
+  }
+  // Bytes without a length prefix, as the fill key has always been made.
+  void add_text(const std::string& s) { add_bytes(s.data(), s.size()); }
+
+  std::uint64_t value() const { return h_; }
+  std::string hex() const {
+    std::ostringstream os;
+    os << std::hex << std::setw(16) << std::setfill('0') << h_;
+    return os.str();
+  }
+
+ private:
+  void add_length(std::size_t n) { add(static_cast<std::uint64_t>(n)); }
+  std::uint64_t h_ = 1469598103934665603ull;
+};
+
+}  // namespace hf
