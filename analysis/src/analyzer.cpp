@@ -2,10 +2,12 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
+#include "core/log.hpp"
 #include "core/version.hpp"
 #include "eulerian_record.hpp"
 #include "measurements.hpp"
@@ -90,6 +92,18 @@ EulerianSeries eulerian_series(const RunFile& run, const HopperGeometry& hopper,
   return run_eulerian_pass(run, hopper, frames, settings);
 }
 
+// Where a run that did not reach its time.duration stopped: the last discharge record (written
+// at every output.discharge_interval up to the end, and flushed with the frames and the in-situ
+// record), NaN for a run that ran to its end.
+double run_stopped_at(const RunFile& run) {
+  const DischargeRecord d = run.discharge();
+  const double duration = run.config_real("time.duration");
+  const double interval = run.config_real("output.discharge_interval", 0);
+  double last = d.time.empty() ? 0 : d.time.back();
+  if (!run.frames().empty()) last = std::max(last, run.frames().back().time);
+  return last < duration - interval - 1e-9 ? last : NAN;
+}
+
 }  // namespace
 
 AnalysisResult analyze_run(const std::string& run_path, const AnalysisSettings& settings) {
@@ -103,8 +117,15 @@ AnalysisResult analyze_run(const std::string& run_path, const AnalysisSettings& 
     throw FileError(run_path + ": " + e.what());
   }
   const double ws = std::isfinite(settings.window_start) ? settings.window_start : run.config_real("output.window_start");
-  const double we = std::isfinite(settings.window_end) ? settings.window_end : run.config_real("output.window_end");
+  double we = std::isfinite(settings.window_end) ? settings.window_end : run.config_real("output.window_end");
   if (!(we > ws)) throw std::invalid_argument("window [" + text(ws) + ", " + text(we) + "]: the end must be after the start");
+  const double stopped_at = run_stopped_at(run);
+  if (std::isfinite(stopped_at) && stopped_at < we) {
+    log_warning(run_path + ": the run stopped at t = " + text(stopped_at) + ", before its time.duration = " +
+                run.config_text("time.duration") + " (killed, or still running): the window is cut to [" + text(ws) +
+                ", " + text(stopped_at) + "]");
+    we = stopped_at;
+  }
   const EulerianSeries series = eulerian_series(run, hopper, ws, we, settings);
 
   AnalysisResult out;
@@ -129,6 +150,7 @@ AnalysisResult analyze_run(const std::string& run_path, const AnalysisSettings& 
   out.summary["frames"] = static_cast<double>(n_t);
   out.summary["window_start"] = ws;
   out.summary["window_end"] = we;
+  out.summary["run_stopped_at"] = stopped_at;
   out.summary["hopper_outlet_diameter"] = hopper.outlet_diameter;
   out.summary["hopper_angle"] = hopper.angle_deg;
   out.summary["hopper_height"] = hopper.height;

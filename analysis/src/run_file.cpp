@@ -18,8 +18,21 @@ RunFile::RunFile(const std::string& path) : path_(path), file_(open_file_read(pa
   if (link_exists(file_, "/frames")) {
     H5Id frames = open_group(file_, "/frames");
     for (const auto& name : child_names(frames)) {
-      H5Id g = open_group(frames, name);
-      frames_.push_back({name, read_double_attribute(g, "time")});
+      // A run killed while writing a frame can leave it linked and incomplete: the frames before
+      // it are sound, so it is left out, not the analysis refused.
+      try {
+        H5Id g = open_group(frames, name);
+        const double time = read_double_attribute(g, "time");
+        const auto n = dataset_dims(g, "id");
+        const auto x = dataset_dims(g, "position"), v = dataset_dims(g, "velocity");
+        const auto c = dataset_dims(g, "coordination");
+        const bool whole = n.size() == 1 && x == std::vector<hsize_t>{n[0], 3} && v == x &&
+                           c == std::vector<hsize_t>{n[0]};
+        if (!whole) throw FileError("datasets of inconsistent shapes");
+        frames_.push_back({name, time});
+      } catch (const FileError& e) {
+        log_warning(path + ": frame " + name + " is incomplete (" + e.what() + "), left out (a run killed while writing it?)");
+      }
     }
   }
   std::stable_sort(frames_.begin(), frames_.end(), [](const FrameInfo& a, const FrameInfo& b) { return a.time < b.time; });
