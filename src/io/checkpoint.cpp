@@ -1,8 +1,6 @@
 #include "io/checkpoint.hpp"
 
-#include <fcntl.h>
 #include <signal.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -11,6 +9,7 @@
 #include "core/log.hpp"
 #include "core/version.hpp"
 #include "io/content_checksum.hpp"
+#include "io/file_image.hpp"
 #include "io/h5.hpp"
 
 namespace hf {
@@ -51,16 +50,7 @@ void write_u64s(hid_t g, const std::string& name, const std::vector<std::uint64_
   h5::write_dataset(g, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, v.size(), 0, v.data(), path);
 }
 
-void fsync_path(const std::string& p, int flags) {
-  const int fd = ::open(p.c_str(), flags);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-}
-
-void write_file(const std::string& tmp, const std::string& path, const Checkpoint& c) {
-  h5::Id file = h5::create_checksummed_file(tmp);
+void build(hid_t file, const std::string& path, const Checkpoint& c) {
   h5::write_string_attr(file, "format", kFormat, path, h5::Text::Fixed);
   h5::write_string_attr(file, kChecksum, content_checksum(c), path, h5::Text::Fixed);
   h5::write_string_attr(file, "version", version(), path, h5::Text::Fixed);
@@ -108,8 +98,6 @@ void write_file(const std::string& tmp, const std::string& path, const Checkpoin
     h5::Id g = h5::create_group(file, "vec3_arrays", path);
     for (const auto& [k, v] : c.vec3_arrays) check_name(k, path), write_vec3s(g, k, v, path);
   }
-  const hid_t f = file.release();
-  if (H5Fclose(f) < 0) h5::fail(tmp, "closing");
 }
 
 // A writer killed before its rename leaves `path.tmp-PID` behind, as large as a checkpoint; once a
@@ -170,21 +158,19 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   if (c.history_keys.size() != c.history_values.size())
     throw IoError(path + ": checkpoint history has " + std::to_string(c.history_keys.size()) + " keys and " +
                   std::to_string(c.history_values.size()) + " values");
-  const std::string tmp = path + ".tmp-" + std::to_string(getpid());
+  std::string tmp;
+  {
+    h5::Id file = file_image::create(path + ".in-memory");
+    build(file, path, c);
+    tmp = file_image::save_temporary(file, path);
+  }
   try {
-    write_file(tmp, path, c);
+    keep_as_previous(path);
   } catch (...) {
     std::remove(tmp.c_str());
     throw;
   }
-  fsync_path(tmp, O_RDONLY);
-  keep_as_previous(path);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw IoError(path + ": cannot rename the new checkpoint " + tmp + " onto it");
-  }
-  const auto dir = std::filesystem::path(path).parent_path();
-  fsync_path(dir.empty() ? "." : dir.string(), O_RDONLY | O_DIRECTORY);  // the rename itself
+  file_image::commit(tmp, path);
   remove_temporaries_of_dead_writers(path);
 }
 

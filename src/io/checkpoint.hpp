@@ -26,8 +26,9 @@ struct Checkpoint {
   std::map<std::string, std::vector<Vec3>> vec3_arrays;
 };
 
-// Writes atomically: a temporary file beside `path` is written, closed, fsynced and renamed over
-// `path`, so `path` always holds either the previous checkpoint or this one. The one it replaces
+// Writes atomically: built in memory, saved to a temporary file beside `path`, fsynced and renamed
+// over `path`, so `path` always holds either the previous checkpoint or this one; a failed write
+// (a full disk) leaves both checkpoints on disk as they were. The one it replaces
 // is kept as previous_checkpoint_path(path), a fallback should the newer be damaged later.
 // Throws IoError.
 void write_checkpoint(const std::string& path, const Checkpoint& checkpoint);

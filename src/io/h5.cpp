@@ -28,18 +28,13 @@ void fail(const std::string& file, const std::string& what) {
   H5Eclear2(H5E_DEFAULT);
   std::string detail = c.first;
   if (!c.last.empty() && c.last != c.first) detail += " (" + c.last + ")";
+  std::replace(detail.begin(), detail.end(), '\n', ' ');  // HDF5's write errors span lines
   throw IoError(file + ": " + what + (detail.empty() ? "" : ": " + detail));
 }
 
 hid_t check(hid_t v, const std::string& file, const std::string& what) {
   if (v < 0) fail(file, what);
   return v;
-}
-
-Id create_checksummed_file(const std::string& path) {
-  Id fapl(check(H5Pcreate(H5P_FILE_ACCESS), path, "file access list"), H5Pclose);
-  if (H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST) < 0) fail(path, "file format bounds");
-  return Id(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), path, "creating"), H5Fclose);
 }
 
 bool exists(hid_t loc, const std::string& path) {

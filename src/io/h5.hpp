@@ -57,10 +57,6 @@ void quiet();
 // Returns v, or throws when v < 0.
 hid_t check(hid_t v, const std::string& file, const std::string& what);
 
-// Creates (truncates) a file whose metadata carry HDF5's own checksums (superblock v2 and newer
-// object headers, HDF5 1.8 and later), so that a flipped bit there fails the read, not the reader.
-Id create_checksummed_file(const std::string& path);
-
 bool exists(hid_t loc, const std::string& path);  // every component of path exists
 Id open_group(hid_t loc, const std::string& name, const std::string& file);
 Id create_group(hid_t loc, const std::string& name, const std::string& file);

@@ -7,6 +7,7 @@
 
 #include "core/log.hpp"
 #include "io/content_checksum.hpp"
+#include "io/file_image.hpp"
 #include "io/h5.hpp"
 #include "walls/hopper_walls.hpp"
 
@@ -60,25 +61,26 @@ void write_fill_state(const std::string& path, const std::string& key, const Fil
 void write_packing(const std::string& path, const Particles& p, const std::map<std::string, std::string>& info,
                    double density) {
   h5::quiet();
-  const std::string tmp = path + ".tmp";
+  std::string tmp;
   {
     if (info.count(kChecksum)) throw IoError(path + ": packing attribute '" + kChecksum + "' is the writer's own");
     std::vector<double> d(p.size());
     for (std::size_t k = 0; k < p.size(); ++k) d[k] = 2 * p.radius[k];
-    h5::Id file = h5::create_checksummed_file(tmp);
-    h5::write_double_attr(file, "density", density, tmp);
-    for (const auto& [k, v] : info) h5::write_string_attr(file, k, v, tmp, h5::Text::Fixed);
+    h5::Id file = file_image::create(path + ".in-memory");
+    h5::write_double_attr(file, "density", density, path);
+    for (const auto& [k, v] : info) h5::write_string_attr(file, k, v, path, h5::Text::Fixed);
     h5::write_string_attr(file, kChecksum,
-                          packing_checksum(density, info, d, p.position, p.velocity, p.angular_velocity), tmp,
+                          packing_checksum(density, info, d, p.position, p.velocity, p.angular_velocity), path,
                           h5::Text::Fixed);
-    h5::Id g = h5::create_group(file, "grains", tmp);
-    h5::write_dataset(g, "diameter", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, d.size(), 0, d.data(), tmp);
-    h5::write_dataset(g, "position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, p.size(), 3, p.position.data(), tmp);
-    h5::write_dataset(g, "velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, p.size(), 3, p.velocity.data(), tmp);
+    h5::Id g = h5::create_group(file, "grains", path);
+    h5::write_dataset(g, "diameter", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, d.size(), 0, d.data(), path);
+    h5::write_dataset(g, "position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, p.size(), 3, p.position.data(), path);
+    h5::write_dataset(g, "velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, p.size(), 3, p.velocity.data(), path);
     h5::write_dataset(g, "angular_velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, p.size(), 3,
-                      p.angular_velocity.data(), tmp);
+                      p.angular_velocity.data(), path);
+    tmp = file_image::save_temporary(file, path);
   }
-  std::filesystem::rename(tmp, path);
+  file_image::commit(tmp, path);
 }
 
 std::optional<FillState> read_fill_state(const std::string& path, const std::string& key, double density) {
