@@ -94,10 +94,10 @@ EulerianSeries eulerian_series(const RunFile& run, const HopperGeometry& hopper,
 
 // Where a run that did not reach its time.duration stopped: the last discharge record (written
 // at every output.discharge_interval up to the end, and flushed with the frames and the in-situ
-// record), NaN for a run that ran to its end.
+// record), NaN for a run that ran to its end or whose file does not say how long it was to run.
 double run_stopped_at(const RunFile& run) {
   const DischargeRecord d = run.discharge();
-  const double duration = run.config_real("time.duration");
+  const double duration = run.config_real("time.duration", NAN);
   const double interval = run.config_real("output.discharge_interval", 0);
   double last = d.time.empty() ? 0 : d.time.back();
   if (!run.frames().empty()) last = std::max(last, run.frames().back().time);
