@@ -14,6 +14,10 @@ set_tests_properties(slurm_cluster_start PROPERTIES FIXTURES_SETUP slurm_cluster
 set_tests_properties(slurm_cluster_stop PROPERTIES FIXTURES_CLEANUP slurm_cluster TIMEOUT 60
   ENVIRONMENT "${HOPPERFLOW_TEST_SLURM_ENV}")
 
+# A disk that fills up, for run_full_disk_test (loaded into hopperflow with LD_PRELOAD).
+add_library(hopperflow_full_disk_preload MODULE ${CMAKE_CURRENT_SOURCE_DIR}/preload/full_disk.c)
+target_link_libraries(hopperflow_full_disk_preload PRIVATE ${CMAKE_DL_LIBS})
+
 # One executable per test file, named after the physics or contract it checks,
 # so a test binary builds and runs on its own.
 file(GLOB HOPPERFLOW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
@@ -24,6 +28,10 @@ foreach(src ${HOPPERFLOW_TEST_SOURCES})
   target_compile_definitions(${name} PRIVATE
     HOPPERFLOW_BINARY="$<TARGET_FILE:hopperflow>" HOPPERFLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   add_dependencies(${name} hopperflow hopperflow_frame_to_packing)
+  if(name STREQUAL "run_full_disk_test")
+    target_compile_definitions(${name} PRIVATE HOPPERFLOW_FULL_DISK_PRELOAD="$<TARGET_FILE:hopperflow_full_disk_preload>")
+    add_dependencies(${name} hopperflow_full_disk_preload)
+  endif()
   if(name STREQUAL "progress_test")  # the progress line belongs to the executable, not the library
     target_sources(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src/app/progress.cpp)
   endif()

@@ -1,3 +1,4 @@
+#include <hdf5.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -44,6 +45,10 @@ int main(int argc, char** argv) {
     setenv("OMP_WAIT_POLICY", "passive", 1);
     execv("/proc/self/exe", argv);  // returns only on failure: then go on as we are
   }
+  // HDF5 1.10 closes what is still open at exit and crashes (H5F__close_cb) on a file whose close
+  // failed because its disk was full; every file here is closed by its owner, so the library's
+  // exit handler has nothing to do but that crash.
+  H5dont_atexit();
   if (argc < 2) {
     usage(std::cerr);
     return 2;

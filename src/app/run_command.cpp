@@ -2,8 +2,10 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -183,8 +185,13 @@ int hf::app::run_main(int argc, char** argv) {
       std::lock_guard lock(term.mu);
       term.clear_progress();
     }
-    if (log_file) log_file << "error: " << e.what() << '\n';
-    std::cerr << "hopperflow run: " << e.what() << '\n';
+    std::string message = e.what();
+    // HDF5 reports a full disk only as text from deep in its stack; what to do about it is ours.
+    if (message.find(std::strerror(ENOSPC)) != std::string::npos)
+      message += "\nthe output's disk is full: what the run wrote so far and its last checkpoints are kept; free "
+                 "space, then continue with --resume";
+    if (log_file) log_file << "\nerror: " << message << '\n';
+    std::cerr << "hopperflow run: " << message << '\n';
     return 2;
   }
 }
