@@ -11,7 +11,7 @@
 #include <limits>
 
 #include "core/log.hpp"
-#include "core/version.hpp"
+#include "io/config_attributes.hpp"
 #include "io/h5.hpp"
 #include "io/series_group.hpp"
 #include "io/xdmf.hpp"
@@ -163,15 +163,7 @@ RunFileWriter::RunFileWriter(const std::string& path, const Config& config, cons
     {
       h5::Id cfg(h5::check(H5Gcreate2(s.file, "/config", H5P_DEFAULT, gcpl, H5P_DEFAULT), path, "creating /config"),
                  H5Gclose);
-      for (const auto& [k, v] : config.values()) h5::write_string_attr(cfg, k, v, path);
-      for (const auto& [k, v] : provenance) {
-        if (config.values().count(k) || k == "version" || k == "seed" || k == "threads")
-          throw IoError(path + ": provenance key '" + k + "' clashes with a /config attribute");
-        h5::write_string_attr(cfg, k, v, path);
-      }
-      h5::write_string_attr(cfg, "version", version(), path);
-      h5::write_string_attr(cfg, "seed", config.str("sample.seed"), path);
-      h5::write_string_attr(cfg, "threads", config.str("run.threads"), path);
+      write_config_attributes(cfg, config, provenance, path);
     }
     {
       h5::Id g(h5::check(H5Gcreate2(s.file, "/grains", H5P_DEFAULT, gcpl, H5P_DEFAULT), path, "creating /grains"),
