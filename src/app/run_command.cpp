@@ -19,11 +19,15 @@
 #include "io/io_error.hpp"
 #include "in_situ_sampler.hpp"
 #include "sim/run_driver.hpp"
+#include "sim/watchdog.hpp"
 #include "sweep/slurm_job.hpp"
 
 namespace {
 
 std::atomic<bool> g_stop{false};
+// Not 2 (bad input): the input was accepted and the integration went wrong, which scripts and
+// sweeps should tell apart.
+constexpr int kExitBlowUp = 4;
 extern "C" void on_signal(int) { g_stop.store(true); }
 
 const char* kUsage =
@@ -49,7 +53,10 @@ const char* kUsage =
     "Under Slurm, run.log and run.h5's /config name the job: slurm.job_id, slurm.array_job_id,\n"
     "slurm.array_task_id (a resume adds resume.slurm.*); run.log gets a progress line every 30 s.\n"
     "Exit status 2: bad input (the message names the key, the value and what is accepted;\n"
-    "nothing written before is overwritten).\n\n";
+    "nothing written before is overwritten). Exit status 4: the watchdog stopped a blown-up run\n"
+    "(an overlap, a speed or a NaN beyond the watchdog.* limits; the message names the grain, its\n"
+    "position and the step) and wrote the grains of that step to run.postmortem.h5 beside run.h5\n"
+    "(.postmortem.2.h5, ... when that exists).\n\n";
 
 struct Terminal {
   bool quiet = false;
@@ -185,6 +192,6 @@ int hf::app::run_main(int argc, char** argv) {
     }
     if (log_file) log_file << "error: " << e.what() << '\n';
     std::cerr << "hopperflow run: " << e.what() << '\n';
-    return 2;
+    return dynamic_cast<const hf::BlowUp*>(&e) ? kExitBlowUp : 2;
   }
 }

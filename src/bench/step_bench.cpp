@@ -20,6 +20,7 @@
 #include "bench/packing_cache.hpp"
 #include "bench/step_traffic.hpp"
 #include "io/grain_csv.hpp"
+#include "sim/run_settings.hpp"
 #include "sim/simulation.hpp"
 #include "walls/hopper_walls.hpp"
 
@@ -78,6 +79,9 @@ StepTiming time_steps(const Scene& scene, const std::string& strategy, int warmu
   s.broadphase.strategy = strategy;
   s.broadphase.world_min = scene.world_min;
   s.broadphase.world_max = scene.world_max;
+  // The watchdog of `hopperflow run` at its defaults: its checks are part of the step's cost.
+  s.watchdog = settings_from_config(Config()).watchdog;
+  s.watchdog.drop_length = (scene.world_max - scene.world_min).norm();
   Simulation sim(scene.grains, s);
   scene.add_walls(sim);
   sim.advance(warmup);

@@ -114,6 +114,9 @@ const std::vector<ConfigKey>& Config::schema() {
       choice_key("output.window_frames", "auto", {"auto", "on", "off"}, "full frames every output.interval inside the window: auto = on without output.eulerian, off with it (frames then only every output.coarse_interval, for ParaView)"),
       int_key("run.threads", "2", 1, 256, "OpenMP threads"),
       real_key("hopper.mesh_smooth_angle", "10", 0, 90, Closed, "mesh walls: touches of one grain whose normals differ by less than this (degrees) are one contact (facets of a smooth surface); sharper creases keep one per face"),
+      real_key("watchdog.max_overlap_fraction", "0.5", 0, 2, MinOpen, "the run stops (exit 4, post-mortem frame) when a contact overlaps by more than this fraction of the smaller radius (a wall contact: of the grain's radius); the study's law overlaps by about 0.002..0.12 of a radius (docs/RELIABILITY.md)"),
+      int_key("watchdog.overlap_check_interval", "50", 1, 1e9, "steps between the watchdog's overlap checks (an extra pass over the pairs; a contact lasts hundreds of steps)"),
+      real_key("watchdog.max_speed_factor", "10", 2, 1e9, Closed, "the run stops (exit 4, post-mortem frame) when a grain is faster than this many times the free-fall scale sqrt(v0^2 + 2 |g| L): v0 the fastest grain at the stage's start, L the world's longest fall (hopper: the diagonal of its box down to -hopper.removal_depth; box: its diagonal; none: |g| time.duration^2 / 2), never below sqrt(2 * 10 * 1); NaN or Inf always stops it"),
   };
   return table;
 }

@@ -94,6 +94,11 @@ FillResult run_fill(const std::vector<double>& diameter, const Hopper& hopper, d
   settings.dt = r.dt;
   settings.drag = fill.damping;
   settings.removal_z = -std::numeric_limits<double>::infinity();
+  // From the lattice at rest, on a resume too: the limit of the uninterrupted fill.
+  settings.watchdog.stage = "fill";
+  settings.watchdog.drop_length =
+      std::sqrt(8 * hopper.inlet_radius() * hopper.inlet_radius() + std::pow(lattice_top + d_max, 2));
+  derive_speed_limit(settings.watchdog, grains, settings.gravity.norm());
   const std::size_t n = grains.size();
   log_info("fill: " + std::to_string(n) + " grains on an FCC lattice up to z = " + fmt(lattice_top) +
            " (hopper inlet at " + fmt(hopper.top()) + "), dt " + fmt(r.dt) + ", drag " + fmt(fill.damping));
@@ -191,7 +196,8 @@ FillResult run_fill(const std::vector<double>& diameter, const Hopper& hopper, d
            fmt(r.pile_top) + ", " + std::to_string(r.trimmed) + " grains above the inlet z = " + fmt(hopper.top()) +
            " removed, " + std::to_string(r.grains.size()) + " left; solid fraction " + fmt(r.solid_fraction) +
            " in 0.1 H..0.8 H, surface " + fmt(r.surface) + " (median of " + std::to_string(pile.columns) +
-           " columns), fastest grain " + fmt(fastest_speed(s)));
+           " columns), fastest grain " + fmt(fastest_speed(s)) + "; largest overlap " +
+           fmt(sim.stats().largest_overlap_fraction) + " of the smaller radius at the watchdog's checks");
   if (r.pile_top < hopper.top() - 2 * d_max)
     log_warning("fill: the settled pile ends at z = " + fmt(r.pile_top) + ", below the inlet hopper.height = " +
                 fmt(hopper.top()) + ": more grains (sample.grains) would fill the hopper to its inlet");

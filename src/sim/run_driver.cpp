@@ -13,6 +13,7 @@
 #include "core/number_text.hpp"
 #include "core/version.hpp"
 #include "io/io_error.hpp"
+#include "io/postmortem_file.hpp"
 #include "io/run_file.hpp"
 #include "io/xdmf.hpp"
 #include "io/xdmf_vertex_index.hpp"
@@ -41,11 +42,15 @@ std::string with_suffix(const std::string& run_h5, const std::string& suffix) {
   return (p.parent_path() / (p.stem().string() + suffix)).string();
 }
 
-// Everything that shapes the trajectory (threads do not: the engine is thread-count independent).
+// Threads do not shape the trajectory (the engine is thread-count independent), nor do the
+// watchdog's limits (they only read it): a run may be resumed with others of either.
+bool shapes_trajectory(const std::string& key) { return key != "run.threads" && key.rfind("watchdog.", 0) != 0; }
+
+// Everything that shapes the trajectory.
 std::string run_key(const Config& c) {
   std::uint64_t h = 1469598103934665603ull;
   for (const auto& [k, v] : c.values()) {
-    if (k == "run.threads") continue;
+    if (!shapes_trajectory(k)) continue;
     for (unsigned char ch : k + "=" + v + "\n") h = (h ^ ch) * 1099511628211ull;
   }
   std::ostringstream os;
@@ -127,7 +132,7 @@ void check_run_inputs(const Config& c, bool resume) {
 
 namespace {
 
-// The run file's /config holds every value of `c` (run.threads aside, as in run_key).
+// The run file's /config holds every value of `c` that shapes the trajectory (as in run_key).
 bool written_with(const std::string& run_h5, const Config& c) {
   std::map<std::string, std::string> written;
   try {
@@ -136,7 +141,7 @@ bool written_with(const std::string& run_h5, const Config& c) {
     return false;
   }
   for (const auto& [k, v] : c.values()) {
-    if (k == "run.threads") continue;
+    if (!shapes_trajectory(k)) continue;
     const auto it = written.find(k);
     if (it == written.end() || it->second != v) return false;
   }
@@ -231,6 +236,20 @@ Discharge open_discharge(const Config& c, SimulationSettings settings, const Hop
   return d;
 }
 
+// Leaves the grains of the step the watchdog stopped at beside the run file, then stops the run
+// with the watchdog's message and where the frame went.
+[[noreturn]] void stop_at_blow_up(BlowUp& e, const Config& c, const std::map<std::string, std::string>& provenance) {
+  std::string where;
+  try {
+    where = "; post-mortem frame written to " +
+            write_postmortem(c.str("output.file"), c, provenance, e.grains,
+                             {e.stage, e.reason, e.what(), e.step, e.time});
+  } catch (const IoError& io) {
+    where = std::string("; no post-mortem frame: ") + io.what();
+  }
+  throw BlowUp(e.what() + where, e.reason, std::move(e.grains), e.step, e.time, e.stage);
+}
+
 }  // namespace
 
 RunSummary run_simulation(const RunRequest& req) {
@@ -246,6 +265,8 @@ RunSummary run_simulation(const RunRequest& req) {
   const Hopper* hop = hopper ? &*hopper : nullptr;
   SimulationSettings settings = settings_from_config(c);
   if (hop) settings.removal_z = -c.real("hopper.removal_depth");
+  settings.watchdog.stage = "discharge";
+  settings.watchdog.drop_length = discharge_drop_length(c, hop);
   const std::string key = run_key(c);
   log_info(std::string("hopperflow ") + version() + ": run " + out + (req.resume ? " (resume)" : ""));
 
@@ -253,7 +274,11 @@ RunSummary run_simulation(const RunRequest& req) {
   ResumePoint rp = find_resume_point(c, req.resume, ckpt_path, key);
   std::optional<StartPacking> start;
   if (!rp.discharge) {
-    start = prepare_start({c, hop, settings, ckpt_path, key, rp.fill ? &*rp.fill : nullptr, req});
+    try {
+      start = prepare_start({c, hop, settings, ckpt_path, key, rp.fill ? &*rp.fill : nullptr, req});
+    } catch (BlowUp& e) {
+      stop_at_blow_up(e, c, req.provenance);
+    }
     sum.fill_reused = start->fill_reused;
     sum.fill_steps = start->fill_steps;
     sum.fill_time = start->fill_time;
@@ -304,8 +329,14 @@ RunSummary run_simulation(const RunRequest& req) {
       p.eta_seconds = rate > 0 ? static_cast<double>(end - s) / rate : -1;
       req.progress(p);
     };
-  const DischargeLoopResult loop =
-      run_discharge_loop(*d.sim, end, outputs, checkpoints, !rp.discharge, req.stop, progress);
+  DischargeLoopResult loop;
+  try {
+    loop = run_discharge_loop(*d.sim, end, outputs, checkpoints, !rp.discharge, req.stop, progress);
+  } catch (BlowUp& e) {
+    // The run file keeps every frame written before; it is closed as after an interruption.
+    d.writer->close();
+    stop_at_blow_up(e, c, start ? start->provenance : req.provenance);
+  }
   if (loop.interrupted) {
     sum.interrupted = true;
     log_warning("interrupted at t = " + fmt(d.sim->step_count() * dt) + ": checkpoint written to " + ckpt_path +
@@ -322,7 +353,8 @@ RunSummary run_simulation(const RunRequest& req) {
   log_info("discharge: " + std::to_string(sum.steps) + " steps in " + fmt(sum.discharge_wall_seconds) + " s, " +
            fmt(sum.grain_steps_per_second) + " grain-steps/s; passed " + fmt(dc.grains_passed) + " grains (mass " +
            fmt(dc.mass_passed) + " of " + fmt(d.initial_mass) + "), " + std::to_string(sum.grains_left) +
-           " grains alive; rebuilds " + std::to_string(d.sim->rebuild_count()));
+           " grains alive; rebuilds " + std::to_string(d.sim->rebuild_count()) + "; largest overlap " +
+           fmt(d.sim->stats().largest_overlap_fraction) + " of the smaller radius at the watchdog's checks");
   return sum;
 }
 

@@ -1,5 +1,6 @@
 #include "sim/run_settings.hpp"
 
+#include <cmath>
 #include <sstream>
 #include <vector>
 
@@ -16,6 +17,11 @@ SimulationSettings settings_from_config(const Config& c) {
   s.gravity = c.vec3("world.gravity");
   s.skin = c.real("broadphase.skin");
   s.broadphase.strategy = c.str("broadphase.strategy");
+  s.watchdog.max_overlap_fraction = c.real("watchdog.max_overlap_fraction");
+  s.watchdog.overlap_rule = "watchdog.max_overlap_fraction = " + c.str("watchdog.max_overlap_fraction");
+  s.watchdog.overlap_check_every = static_cast<std::uint64_t>(c.integer("watchdog.overlap_check_interval"));
+  s.watchdog.max_speed_factor = c.real("watchdog.max_speed_factor");
+  s.watchdog.factor_rule = "watchdog.max_speed_factor = " + c.str("watchdog.max_speed_factor");
   return s;
 }
 
@@ -44,6 +50,21 @@ void add_world_walls(Simulation& sim, const Config& c, const Hopper* hopper) {
     sim.add_wall(std::make_unique<PlaneWall>("box_zmin", Vec3(0, 0, b[2]), Vec3(0, 0, 1)));
     sim.add_wall(std::make_unique<PlaneWall>("box_zmax", Vec3(0, 0, b[5]), Vec3(0, 0, -1)));
   }
+}
+
+double discharge_drop_length(const Config& c, const Hopper* hopper) {
+  const std::string walls = c.str("world.walls");
+  if (walls == "hopper") {
+    const double side = 2 * hopper->inlet_radius();
+    return std::sqrt(2 * side * side + std::pow(hopper->top() + c.real("hopper.removal_depth"), 2));
+  }
+  if (walls == "box") {
+    const auto b = parse_box(c.str("world.box"));
+    return std::sqrt(std::pow(b[3] - b[0], 2) + std::pow(b[4] - b[1], 2) + std::pow(b[5] - b[2], 2));
+  }
+  // Free grains fall for the whole run: the drop of time.duration from rest.
+  const double t = c.real("time.duration");
+  return 0.5 * c.vec3("world.gravity").norm() * t * t;
 }
 
 void set_world_bounds(SimulationSettings& s, const Particles& g, const Hopper* hopper, double depth) {

@@ -13,6 +13,8 @@ namespace hf {
 
 namespace {
 
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
 // Sorted (key, shear) lookup used to hand springs from one pair list to the next.
 Vec3 find_shear(const std::vector<std::uint64_t>& keys, const std::vector<Vec3>& shear, std::uint64_t key) {
   const auto it = std::lower_bound(keys.begin(), keys.end(), key);
@@ -74,6 +76,7 @@ Simulation::Simulation(Particles grains, SimulationSettings settings)
        << " steps (fewer than 20): expect errors in restitution";
     log_warning(os.str());
   }
+  derive_speed_limit(settings_.watchdog, grains_, settings_.gravity.norm());
 }
 
 Simulation::~Simulation() = default;
@@ -319,16 +322,24 @@ void Simulation::step() {
   const Vec3* ref = neighbors_.reference().data();
   PositionRadius* xr = position_radius_.data();
 
-  // The first kick is fused with the drift and the displacement check: one pass over the grains.
+  // The first kick is fused with the drift, the displacement check and the watchdog's speed
+  // check: one pass over the grains. The watchdog only reads; it changes no value.
   double max_disp2 = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_disp2)
+  const double max_speed2 = settings_.watchdog.max_speed * settings_.watchdog.max_speed;
+  int flagged = 0;
+#pragma omp parallel for schedule(static) reduction(max : max_disp2) reduction(| : flagged)
   for (std::size_t g = 0; g < n; ++g) {
     v[g] += half * inv_m[g] * f[g];
     w[g] += half * inv_i[g] * t[g];
     x[g] += dt * v[g];
     xr[g].x = x[g];
-    max_disp2 = std::max(max_disp2, (x[g] - ref[g]).squaredNorm());
+    const double disp2 = (x[g] - ref[g]).squaredNorm();
+    max_disp2 = std::max(max_disp2, disp2);
+    // A NaN fails both comparisons, and an infinite position gives an infinite displacement
+    // (std::max above would let a NaN displacement through unnoticed).
+    flagged |= static_cast<int>(!(v[g].squaredNorm() <= max_speed2)) | static_cast<int>(!(disp2 < kInfinity));
   }
+  if (flagged) throw_speed_blow_up(grains_, settings_.watchdog, step_count_ + 1, time_ + dt);
   const double half_skin = 0.5 * neighbors_.skin();
   if (max_disp2 > half_skin * half_skin) rebuild_pairs();
 
@@ -336,6 +347,16 @@ void Simulation::step() {
   compute_forces(half);
   time_ += dt;
   ++step_count_;
+  // Overlaps need a distance per pair: a pass of their own, so only every few steps (an overlap
+  // that matters grows over many steps: a contact lasts hundreds).
+  const std::uint64_t every = settings_.watchdog.overlap_check_every;
+  if (every != 0 && step_count_ % every == 0) {
+    std::vector<std::string> wall_names;
+    for (const auto& wall : walls_) wall_names.push_back(wall->name());
+    const double worst =
+        check_overlaps(grains_, pairs_.pair, wall_contacts_, wall_names, settings_.watchdog, step_count_, time_);
+    stats_.largest_overlap_fraction = std::max(stats_.largest_overlap_fraction, worst);
+  }
 }
 
 void Simulation::advance(std::uint64_t steps) {

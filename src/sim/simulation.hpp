@@ -12,6 +12,7 @@
 #include "contact/pair_forces.hpp"
 #include "contact/tangential_history.hpp"
 #include "core/particles.hpp"
+#include "sim/watchdog.hpp"
 #include "walls/wall.hpp"
 
 namespace hf {
@@ -26,6 +27,7 @@ struct SimulationSettings {
   double drag = 0;                  // viscous drag rate (1/time) on every grain: filling only
   double removal_z = -std::numeric_limits<double>::infinity();  // grains below are removed at rebuilds
   int reorder_every = 8;            // space-filling-curve re-ordering every n-th rebuild (0: never)
+  WatchdogLimits watchdog;          // step() throws BlowUp beyond these (NaN and Inf always)
 };
 
 // Counters for benches and logs.
@@ -37,6 +39,7 @@ struct SimulationStats {
   std::size_t touching = 0;       // grain-grain contacts at the last force evaluation
   std::size_t wall_touching = 0;  // grain-wall contacts at the last force evaluation
   double broadphase_seconds = 0;  // wall-clock spent rebuilding pair lists
+  double largest_overlap_fraction = 0;  // at the watchdog's overlap checks, of the smaller radius
 };
 
 // The DEM engine: grains, walls, the contact law and the explicit integrator.
@@ -54,6 +57,7 @@ class Simulation {
   // Throws std::invalid_argument when dt exceeds the stability limit of the
   // stiffest, lightest contact (the message gives the limit); warns through
   // hf::log when a contact is resolved with fewer than 20 steps.
+  // The watchdog's speed limit is derived here from its factor and the grains as given.
   Simulation(Particles grains, SimulationSettings settings);
   ~Simulation();
 
@@ -61,6 +65,10 @@ class Simulation {
   void remove_wall(const std::string& name);  // e.g. the plug at the opening
   const std::vector<std::unique_ptr<Wall>>& walls() const { return walls_; }
 
+  // Throws BlowUp (sim/watchdog.hpp) when a grain's position or velocity is not finite, a
+  // grain is faster than settings().watchdog.max_speed, or, every overlap_check_every steps,
+  // a contact overlaps by more than max_overlap_fraction; the grains are then as they were at
+  // the failing step, and the Simulation must not be stepped again.
   void step();
   void advance(std::uint64_t steps);
 
