@@ -1,11 +1,13 @@
 #include "sim/fill_state.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 
+#include "core/number_text.hpp"
 #include "io/h5.hpp"
 #include "walls/hopper_walls.hpp"
 
@@ -98,7 +100,14 @@ FillState read_packing(const std::string& path, double density) {
     throw IoError(path + ": /grains datasets of different lengths");
   FillState s;
   for (std::size_t k = 0; k < d.size(); ++k) {
-    if (!(d[k] > 0)) throw IoError(path + ": /grains/diameter[" + std::to_string(k) + "] is not > 0");
+    if (!(d[k] > 0) || !std::isfinite(d[k]))
+      throw IoError(path + ": /grains/diameter[" + std::to_string(k) + "] = " + fmt(d[k]) + " is not finite and > 0");
+    // A NaN here would reach the run as a blow-up of its first step, not as the bad input it is.
+    for (const auto& [name, value] : {std::pair<const char*, const Vec3&>{"position", x[k]}, {"velocity", v[k]},
+                                      {"angular_velocity", w[k]}})
+      if (!value.allFinite())
+        throw IoError(path + ": /grains/" + name + "[" + std::to_string(k) + "] = (" + fmt(value.x()) + ", " +
+                      fmt(value.y()) + ", " + fmt(value.z()) + ") is not finite");
     s.grains.add(x[k], d[k], density, v[k], w[k]);
   }
   s.info = h5::read_all_string_attrs(file, path);

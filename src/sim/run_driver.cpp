@@ -25,6 +25,7 @@
 #include "sim/grain_source.hpp"
 #include "sim/hopper_input_checks.hpp"
 #include "sim/output_schedule.hpp"
+#include "sim/packing_overlap_check.hpp"
 #include "sim/run_checkpoint.hpp"
 #include "sim/run_settings.hpp"
 #include "sim/sample.hpp"
@@ -113,10 +114,20 @@ void check_run_inputs(const Config& c, bool resume) {
     d_min = sample.min;
     check_hopper_admits_grains(c, *hopper, sample.max);
   } else {
-    const GrainSource source = read_grain_source(src, c.real("sample.density"));
+    GrainSource source;
+    try {
+      source = read_grain_source(src, c.real("sample.density"));
+    } catch (const IoError& e) {
+      // A grain CSV's messages name its file and line already; HDF5's do not say what was wanted.
+      if (fs::path(src).extension() != ".h5") throw;
+      throw ConfigError("config: sample.source = '" + src + "': " + e.what() +
+                        "; accepted: a packing file (*.h5 with /grains/diameter, position, velocity, "
+                        "angular_velocity, as fill.h5) or a grain CSV");
+    }
     const Particles& g = source.grains;
     if (g.empty())
       throw ConfigError("config: sample.source = '" + src + "': no grains in it; accepted: a grain CSV or packing file");
+    check_grains_apart(c, g, source.record);
     if (hopper) check_grains_inside_hopper(c, *hopper, g, source.record);
     d_min = 2 * *std::min_element(g.radius.begin(), g.radius.end());
   }
