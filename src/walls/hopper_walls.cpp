@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "walls/analytic_cone_wall.hpp"
+#include "walls/hopper_mesh_rims.hpp"
 #include "walls/plane_wall.hpp"
 
 namespace hf {
@@ -38,6 +39,7 @@ Hopper Hopper::mesh(const std::string& path, double smooth_angle_degrees) {
   if (std::abs(zmin) > scale)
     throw std::runtime_error("mesh '" + path + "': its outlet (lowest z) must be at z = 0, it is at z = " +
                              std::to_string(zmin));
+  check_open_only_at_rims(wall->mesh(), path, zmin, zmax, scale);
   Hopper h;
   h.mesh_ = wall;
   h.smooth_angle_ = smooth_angle_degrees;
