@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "core/config_checks.hpp"
+#include "core/ini_lines.hpp"
+#include "core/printable_text.hpp"
 
 namespace hf {
 namespace po = boost::program_options;
@@ -103,7 +105,8 @@ const ConfigKey* find_key(const std::string& name) {
 }
 
 [[noreturn]] void unknown_key(const std::string& name, const std::string& value, const std::string& where) {
-  throw ConfigError("config: " + name + " = '" + value + "': unknown key" + where + "; closest known key: " +
+  throw ConfigError("config: " + printable(name, std::string::npos) + " = '" + printable(value, std::string::npos) +
+                    "': unknown key" + where + "; closest known key: " +
                     closest_key(name) + " (--help lists every key)");
 }
 
@@ -177,7 +180,8 @@ void set_checked(std::map<std::string, std::string>& values, const std::string& 
   const std::string v = unquote(trim(raw));
   const ConfigKey* k = find_key(name);
   if (!k) unknown_key(name, v, where);
-  if (std::string e = check(*k, v); !e.empty()) throw ConfigError("config: " + name + " = '" + v + "': " + e + where);
+  if (std::string e = check(*k, v); !e.empty())
+    throw ConfigError("config: " + name + " = '" + printable(v, std::string::npos) + "': " + e + where);
   values[name] = v;
 }
 
@@ -199,6 +203,14 @@ void Config::apply_override(const std::string& assignment) {
 Config Config::load(const std::string& ini_path, const std::vector<std::string>& overrides) {
   std::ifstream in(ini_path);
   if (!in) throw ConfigError("config: cannot read config file '" + ini_path + "'");
+  // A zero-byte config is a failed write or a wrong path far more often than a wish for every
+  // default, and every default is the 50,000-grain reference run.
+  if (in.peek() == std::char_traits<char>::eof())
+    throw ConfigError("config: " + ini_path +
+                      ": the file is empty; accepted: an INI file of [section] key = value lines (for every default, "
+                      "one of them, e.g. [run] threads = 2)");
+  if (const std::string bad = first_malformed_ini_line(in, ini_path); !bad.empty())
+    throw ConfigError("config: " + bad + "; accepted: an INI file of [section] and key = value lines");
   po::options_description desc;
   for (const auto& k : schema()) desc.add_options()(k.name.c_str(), po::value<std::string>());
   po::parsed_options parsed(&desc);

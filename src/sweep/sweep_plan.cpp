@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/config.hpp"
+#include "core/ini_lines.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -37,12 +38,21 @@ std::string run_file_of(const SweepPoint& p) { return (fs::path(p.out_dir) / "ru
 SweepPlan read_sweep_plan(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ConfigError("sweep file '" + path + "' cannot be read");
-  const auto parsed = po::parse_config_file(in, po::options_description(), /*allow_unregistered=*/true);
+  if (const std::string bad = first_malformed_ini_line(in, path); !bad.empty())
+    throw ConfigError("sweep file " + bad + "; accepted: a [sweep] section of key = value lines");
+  po::parsed_options parsed(nullptr);
+  try {
+    parsed = po::parse_config_file(in, po::options_description(), /*allow_unregistered=*/true);
+  } catch (const po::error& e) {
+    throw ConfigError("sweep file '" + path + "': " + e.what());
+  }
   std::map<std::string, std::string> kv;
   for (const auto& o : parsed.options) {
     if (o.string_key.rfind("sweep.", 0) != 0)
       throw ConfigError("sweep file '" + path + "': unknown key '" + o.string_key + "' (only a [sweep] section)");
-    kv[o.string_key.substr(6)] = o.value.empty() ? "" : o.value.front();
+    // The later one would win unseen: which of the two was meant is not for the sweep to guess.
+    if (!kv.emplace(o.string_key.substr(6), o.value.empty() ? "" : o.value.front()).second)
+      throw ConfigError("sweep file '" + path + "': " + o.string_key + " given twice; accepted: each key once");
   }
   auto need = [&](const std::string& k) {
     const auto it = kv.find(k);
@@ -68,7 +78,13 @@ SweepPlan read_sweep_plan(const std::string& path) {
                         "sweep.out); accepted: assignments of other keys");
   };
   for (const auto& s : common) refuse_sweep_key("sweep.set", s);
-  for (const auto& value : split_words(need("values"))) {
+  const auto values = split_words(need("values"));
+  for (auto v = values.begin(); v != values.end(); ++v)
+    if (std::find(values.begin(), v, *v) != v)
+      throw ConfigError("sweep file '" + path + "': sweep.values = '" + kv["values"] + "': " + *v +
+                        " is listed twice (both points would write " + plan.key + "=" + *v +
+                        "/); accepted: each value once");
+  for (const auto& value : values) {
     SweepPoint p{value, common, {plan.key, "output.file"}, (fs::path(plan.out_root) / (plan.key + "=" + value)).string()};
     p.sets.push_back(plan.key + "=" + value);
     if (kv.count("set." + value))
