@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/printable_text.hpp"
+
 namespace hf {
 
 namespace {
@@ -44,7 +46,9 @@ TriangleMesh load_obj(const std::string& path) {
     if (!(ls >> tag)) continue;
     if (tag == "v") {
       Vec3 v;
-      if (!(ls >> v.x() >> v.y() >> v.z())) fail(path, "line " + std::to_string(line_no) + ": bad vertex");
+      if (!(ls >> v.x() >> v.y() >> v.z()))
+        fail(path, "line " + std::to_string(line_no) + ": bad vertex '" + printable(line) +
+                       "' (accepted: v x y z, three finite numbers)");
       m.vertices.push_back(v);
     } else if (tag == "f") {
       std::vector<std::uint32_t> poly;
