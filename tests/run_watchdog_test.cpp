@@ -72,30 +72,31 @@ PostMortemFile read_post_mortem(const fs::path& p) {
 }
 
 TEST(RunWatchdog, GrainsPassingThroughEachOtherStopTheDischargeAtTheCheckWithAPostMortemFrame) {
-  // Head-on at a closing speed of 10 on a spring of kn = 1: nothing stops them, the overlap
-  // grows by 0.01 a step and passes half a radius (0.25) after 25 steps; the check every 50
-  // steps sees about 0.5, a fraction of 1.0.
+  // Head-on at a closing speed of 6 on a spring of kn = 1 (omega = sqrt(k / m_eff) = 1.95): the
+  // overlap is 6 / omega sin(omega t), 0.30 (0.60 of a radius) at the check of step 50 and 0.60
+  // (1.19) at the check of step 100, beyond the default bound of a radius.
   TempDir dir("watchdog_overlap");
   const fs::path ini = dir.path / "pair.ini", out = dir.path / "out";
-  write_free_grains_config(ini, dir.path / "pair.csv", "-0.5,0,0,5,0,0,0,0,0,1\n0.5,0,0,-5,0,0,0,0,0,1\n");
+  write_free_grains_config(ini, dir.path / "pair.csv", "-0.5,0,0,3,0,0,0,0,0,1\n0.5,0,0,-3,0,0,0,0,0,1\n");
   const CommandOutput r = run({ini.string(), "--out", out.string()});
   EXPECT_EQ(r.code, 4) << r.out;
-  for (const std::string& part : std::vector<std::string>{"watchdog: grains 0 and 1 overlap by ", "beyond watchdog.max_overlap_fraction = 0.5", "grain 0 at (-0.2",
-        "grain 1 at (0.2", "at step 50 (time 0.05) of the discharge",
-        "post-mortem frame written to " + (out / "run.postmortem.h5").string()})
+  for (const std::string& part :
+       std::vector<std::string>{"watchdog: grains 0 and 1 overlap by 1.19", "beyond watchdog.max_overlap_fraction = 1",
+                                "grain 0 at (-0.20", "grain 1 at (0.20", "at step 100 (time 0.1) of the discharge",
+                                "post-mortem frame written to " + (out / "run.postmortem.h5").string()})
     EXPECT_NE(r.out.find(part), std::string::npos) << "'" << part << "' in: " << r.out;
 
   PostMortemFile pm = read_post_mortem(out / "run.postmortem.h5");
-  EXPECT_EQ(pm.step, 50u);
+  EXPECT_EQ(pm.step, 100u);
   EXPECT_EQ(pm.what["stage"], "discharge");
   EXPECT_EQ(pm.what["reason"].rfind("grains 0 and 1 overlap by ", 0), 0u) << pm.what["reason"];
-  EXPECT_NE(pm.what["message"].find("at step 50"), std::string::npos);
+  EXPECT_NE(pm.what["message"].find("at step 100"), std::string::npos);
   ASSERT_EQ(pm.id, (std::vector<std::uint32_t>{0, 1}));
   ASSERT_EQ(pm.position.size(), 2u);
-  // 50 steps at 5 towards each other, slowed by at most k * overlap * t / m ~ 0.02.
-  EXPECT_NEAR(pm.position[0].x(), -0.25, 1e-3);
-  EXPECT_NEAR(pm.position[1].x(), 0.25, 1e-3);
-  EXPECT_NEAR(pm.velocity[0].x(), 5, 0.05);
+  // Each grain has moved half the overlap, 0.298, and slowed to 3 cos(omega t) = 2.94.
+  EXPECT_NEAR(pm.position[0].x(), -0.202, 2e-3);
+  EXPECT_NEAR(pm.position[1].x(), 0.202, 2e-3);
+  EXPECT_NEAR(pm.velocity[0].x(), 2.94, 0.02);
   EXPECT_EQ(pm.velocity[0].x(), -pm.velocity[1].x());
   EXPECT_EQ(pm.angular_velocity.size(), 2u);
   EXPECT_EQ(pm.radius, (std::vector<double>{0.5, 0.5}));
@@ -106,8 +107,8 @@ TEST(RunWatchdog, GrainsPassingThroughEachOtherStopTheDischargeAtTheCheckWithAPo
   EXPECT_EQ(pm.config["contact.kn"], "1");
   EXPECT_EQ(pm.config["sample.origin"], (dir.path / "pair.csv").string());
   EXPECT_EQ(RunFileReader((out / "run.h5").string()).config(), pm.config);
-  // The frames before the blow-up stay readable: t = 0 .. 0.04.
-  EXPECT_EQ(RunFileReader((out / "run.h5").string()).frames().size(), 5u);
+  // The frames before the blow-up stay readable: t = 0 .. 0.09.
+  EXPECT_EQ(RunFileReader((out / "run.h5").string()).frames().size(), 10u);
 }
 
 TEST(Watchdog, ANaNVelocityStopsTheNextStepNamingTheGrainByIdWhateverItsSlot) {
@@ -155,9 +156,9 @@ TEST(RunWatchdog, AFillThatSinksThroughItsPlugStopsInTheFillAndASecondRunNumbers
   EXPECT_EQ(first.code, 4) << first.out;
   // The lowest grain on the axis, through the plug first (a wall's law: m_eff = m).
   for (const std::string& part :
-       std::vector<std::string>{"watchdog: grain 0 overlaps the wall 'plug' by 0.5",
-                                "of its radius, beyond watchdog.max_overlap_fraction = 0.5", "grain 0 at (0, 0, 0.25",
-                                "at step 1950 (time 0.39) of the fill",
+       std::vector<std::string>{"watchdog: grain 0 overlaps the wall 'plug' by 1.0",
+                                "of its radius, beyond watchdog.max_overlap_fraction = 1", "grain 0 at (0, 0, -0.01",
+                                "at step 2550 (time 0.51) of the fill",
                                 "post-mortem frame written to " + (out / "run.postmortem.h5").string()})
     EXPECT_NE(first.out.find(part), std::string::npos) << "'" << part << "' in: " << first.out;
   EXPECT_FALSE(fs::exists(out / "run.h5"));
