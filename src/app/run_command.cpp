@@ -137,6 +137,14 @@ int hf::app::run_main(int argc, char** argv) {
   });
 
   try {
+    // A zero-byte config is a failed write or a wrong path far more often than a wish for every
+    // default, and every default is the 50,000-grain reference run. (Config::load itself takes
+    // one as the defaults.)
+    std::error_code size_error;
+    if (std::filesystem::file_size(config_path, size_error) == 0 && !size_error)
+      throw hf::ConfigError("config: " + config_path +
+                            ": the file is empty; accepted: an INI file of [section] key = value lines (for every "
+                            "default, one of them, e.g. [run] threads = 2)");
     const hf::Config config = hf::Config::load(config_path, sets);
     hf::check_run_inputs(config, resume);
     const std::string out = config.str("output.file");

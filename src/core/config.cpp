@@ -203,14 +203,8 @@ void Config::apply_override(const std::string& assignment) {
 Config Config::load(const std::string& ini_path, const std::vector<std::string>& overrides) {
   std::ifstream in(ini_path);
   if (!in) throw ConfigError("config: cannot read config file '" + ini_path + "'");
-  // A zero-byte config is a failed write or a wrong path far more often than a wish for every
-  // default, and every default is the 50,000-grain reference run.
-  if (in.peek() == std::char_traits<char>::eof())
-    throw ConfigError("config: " + ini_path +
-                      ": the file is empty; accepted: an INI file of [section] key = value lines (for every default, "
-                      "one of them, e.g. [run] threads = 2)");
-  if (const std::string bad = first_malformed_ini_line(in, ini_path); !bad.empty())
-    throw ConfigError("config: " + bad + "; accepted: an INI file of [section] and key = value lines");
+  if (const std::string bad = first_malformed_ini_line(in); !bad.empty())
+    throw ConfigError("config: " + ini_path + ": " + bad + "; accepted: an INI file of [section] and key = value lines");
   po::options_description desc;
   for (const auto& k : schema()) desc.add_options()(k.name.c_str(), po::value<std::string>());
   po::parsed_options parsed(&desc);

@@ -4,7 +4,7 @@
 
 namespace hf {
 
-std::string first_malformed_ini_line(std::istream& in, const std::string& path) {
+std::string first_malformed_ini_line(std::istream& in) {
   std::string line, found;
   for (std::size_t number = 1; found.empty() && std::getline(in, line); ++number) {
     // As Boost reads a line: '#' to its end is a comment, then blanks are trimmed.
@@ -14,7 +14,7 @@ std::string first_malformed_ini_line(std::istream& in, const std::string& path) 
     const auto e = text.find_last_not_of(" \t\r");
     const bool section = text[b] == '[' && text[e] == ']';
     if (!section && text.find('=') == std::string::npos)
-      found = path + ":" + std::to_string(number) + ": '" + printable(text.substr(b, e - b + 1)) +
+      found = "line " + std::to_string(number) + ": '" + printable(text.substr(b, e - b + 1)) +
               "' is neither [section] nor key = value";
   }
   in.clear();

@@ -38,8 +38,8 @@ std::string run_file_of(const SweepPoint& p) { return (fs::path(p.out_dir) / "ru
 SweepPlan read_sweep_plan(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ConfigError("sweep file '" + path + "' cannot be read");
-  if (const std::string bad = first_malformed_ini_line(in, path); !bad.empty())
-    throw ConfigError("sweep file " + bad + "; accepted: a [sweep] section of key = value lines");
+  if (const std::string bad = first_malformed_ini_line(in); !bad.empty())
+    throw ConfigError("sweep file '" + path + "': " + bad + "; accepted: a [sweep] section of key = value lines");
   po::parsed_options parsed(nullptr);
   try {
     parsed = po::parse_config_file(in, po::options_description(), /*allow_unregistered=*/true);
