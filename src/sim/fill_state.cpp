@@ -7,7 +7,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "core/number_text.hpp"
+#include "core/vec3_text.hpp"
 #include "io/h5.hpp"
 #include "walls/hopper_walls.hpp"
 
@@ -106,8 +106,7 @@ FillState read_packing(const std::string& path, double density) {
     for (const auto& [name, value] : {std::pair<const char*, const Vec3&>{"position", x[k]}, {"velocity", v[k]},
                                       {"angular_velocity", w[k]}})
       if (!value.allFinite())
-        throw IoError(path + ": /grains/" + name + "[" + std::to_string(k) + "] = (" + fmt(value.x()) + ", " +
-                      fmt(value.y()) + ", " + fmt(value.z()) + ") is not finite");
+        throw IoError(path + ": /grains/" + name + "[" + std::to_string(k) + "] = " + fmt(value) + " is not finite");
     s.grains.add(x[k], d[k], density, v[k], w[k]);
   }
   s.info = h5::read_all_string_attrs(file, path);

@@ -4,13 +4,9 @@
 #include <string>
 
 #include "broadphase/neighbor_list.hpp"
-#include "core/number_text.hpp"
+#include "core/vec3_text.hpp"
 
 namespace hf {
-
-namespace {
-std::string point(const Vec3& x) { return "(" + fmt(x.x()) + ", " + fmt(x.y()) + ", " + fmt(x.z()) + ")"; }
-}  // namespace
 
 void check_grains_apart(const Config& c, const Particles& g, const std::vector<std::size_t>& record) {
   const double limit = c.real("watchdog.max_overlap_fraction");
@@ -32,7 +28,7 @@ void check_grains_apart(const Config& c, const Particles& g, const std::vector<s
       throw ConfigError("config: sample.source = '" + src + "': the grains of " + what + "s " +
                         std::to_string(std::min(record.at(i), record.at(j))) + " and " +
                         std::to_string(std::max(record.at(i), record.at(j))) + " have one centre " +
-                        point(g.position[i]) + "; accepted: grains with distinct centres");
+                        fmt(g.position[i]) + "; accepted: grains with distinct centres");
     const double fraction = (g.radius[i] + g.radius[j] - distance) / std::min(g.radius[i], g.radius[j]);
     if (!(fraction > limit)) continue;
     ++beyond;
@@ -43,8 +39,8 @@ void check_grains_apart(const Config& c, const Particles& g, const std::vector<s
   const std::size_t a = std::min(record.at(i), record.at(j)), b = std::max(record.at(i), record.at(j));
   const std::size_t first = record.at(i) == a ? i : j, second = first == i ? j : i;
   throw ConfigError("config: sample.source = '" + src + "': the grains of " + what + "s " + std::to_string(a) +
-                    " and " + std::to_string(b) + " (centres " + point(g.position[first]) + " and " +
-                    point(g.position[second]) + ", diameters " + fmt(2 * g.radius[first]) + " and " +
+                    " and " + std::to_string(b) + " (centres " + fmt(g.position[first]) + " and " +
+                    fmt(g.position[second]) + ", diameters " + fmt(2 * g.radius[first]) + " and " +
                     fmt(2 * g.radius[second]) + ") overlap by " + fmt(worst) + " of the smaller radius, the most of " +
                     std::to_string(beyond) + (beyond == 1 ? " pair" : " pairs") +
                     " beyond the bound; accepted: overlaps up to watchdog.max_overlap_fraction = " +

@@ -4,15 +4,11 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/number_text.hpp"
+#include "core/vec3_text.hpp"
 
 namespace hf {
 
 namespace {
-
-std::string point(const Vec3& x) { return "(" + fmt(x.x()) + ", " + fmt(x.y()) + ", " + fmt(x.z()) + ")"; }
-
-bool finite(const Vec3& x) { return std::isfinite(x.x()) && std::isfinite(x.y()) && std::isfinite(x.z()); }
 
 [[noreturn]] void fire(const std::string& reason, const std::string& where, const Particles& grains,
                        const WatchdogLimits& limits, std::uint64_t step, double time) {
@@ -47,10 +43,10 @@ void throw_speed_blow_up(const Particles& g, const WatchdogLimits& limits, std::
   // Slots move at re-ordering; ids do not: the lowest id is the same grain for any history.
   std::size_t bad = g.size();
   for (std::size_t k = 0; k < g.size(); ++k)
-    if (!(finite(g.position[k]) && finite(g.velocity[k])) && (bad == g.size() || g.id[k] < g.id[bad])) bad = k;
+    if (!(g.position[k].allFinite() && g.velocity[k].allFinite()) && (bad == g.size() || g.id[k] < g.id[bad])) bad = k;
   if (bad < g.size())
-    fire("grain " + std::to_string(g.id[bad]) + " has a non-finite position or velocity " + point(g.velocity[bad]),
-         "grain " + std::to_string(g.id[bad]) + " at " + point(g.position[bad]), g, limits, step, time);
+    fire("grain " + std::to_string(g.id[bad]) + " has a non-finite position or velocity " + fmt(g.velocity[bad]),
+         "grain " + std::to_string(g.id[bad]) + " at " + fmt(g.position[bad]), g, limits, step, time);
   std::size_t fastest = 0, farthest = 0;
   for (std::size_t k = 1; k < g.size(); ++k) {
     const double a = g.velocity[k].squaredNorm(), b = g.velocity[fastest].squaredNorm();
@@ -61,11 +57,11 @@ void throw_speed_blow_up(const Particles& g, const WatchdogLimits& limits, std::
   // Flagged with every value finite and no grain too fast: a displacement whose square overflows.
   if (g.velocity[fastest].norm() <= limits.max_speed)
     fire("grain " + std::to_string(g.id[farthest]) + " is so far out that its squared displacement overflows",
-         "grain " + std::to_string(g.id[farthest]) + " at " + point(g.position[farthest]), g, limits, step, time);
+         "grain " + std::to_string(g.id[farthest]) + " at " + fmt(g.position[farthest]), g, limits, step, time);
   fire("grain " + std::to_string(g.id[fastest]) + " moves at speed " + fmt(g.velocity[fastest].norm()) +
            ", beyond the limit " + fmt(limits.max_speed) + " (" + limits.speed_rule + ")",
-       "grain " + std::to_string(g.id[fastest]) + " at " + point(g.position[fastest]) + " with velocity " +
-           point(g.velocity[fastest]),
+       "grain " + std::to_string(g.id[fastest]) + " at " + fmt(g.position[fastest]) + " with velocity " +
+           fmt(g.velocity[fastest]),
        g, limits, step, time);
 }
 
@@ -98,14 +94,14 @@ double check_overlaps(const Particles& g, const std::vector<CandidatePair>& pair
     const std::size_t sa = g.id[i] == a ? i : j, sb = sa == i ? j : i;
     fire("grains " + std::to_string(a) + " and " + std::to_string(b) + " overlap by " + fmt(worst) +
              " of the smaller radius, beyond " + limits.overlap_rule,
-         "grain " + std::to_string(a) + " at " + point(g.position[sa]) + " (radius " + fmt(g.radius[sa]) +
-             "), grain " + std::to_string(b) + " at " + point(g.position[sb]) + " (radius " + fmt(g.radius[sb]) + ")",
+         "grain " + std::to_string(a) + " at " + fmt(g.position[sa]) + " (radius " + fmt(g.radius[sa]) +
+             "), grain " + std::to_string(b) + " at " + fmt(g.position[sb]) + " (radius " + fmt(g.radius[sb]) + ")",
          g, limits, step, time);
   }
   const std::uint32_t slot = walls[worst_wall].candidates.grain[worst_candidate];
   fire("grain " + std::to_string(g.id[slot]) + " overlaps the wall '" + wall_names[worst_wall] + "' by " + fmt(worst) +
            " of its radius, beyond " + limits.overlap_rule,
-       "grain " + std::to_string(g.id[slot]) + " at " + point(g.position[slot]) + " (radius " + fmt(g.radius[slot]) +
+       "grain " + std::to_string(g.id[slot]) + " at " + fmt(g.position[slot]) + " (radius " + fmt(g.radius[slot]) +
            ")",
        g, limits, step, time);
 }

@@ -6,13 +6,11 @@
 #include <stdexcept>
 #include <utility>
 
-#include "core/number_text.hpp"
+#include "core/vec3_text.hpp"
 
 namespace hf {
 
 namespace {
-std::string point(const Vec3& x) { return "(" + fmt(x.x()) + ", " + fmt(x.y()) + ", " + fmt(x.z()) + ")"; }
-
 struct VertexLess {
   bool operator()(const Vec3& a, const Vec3& b) const {
     return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
@@ -42,8 +40,8 @@ void check_open_only_at_rims(const TriangleMesh& m, const std::string& path, dou
   for (const auto& [edge, n] : uses)
     if (n == 1 && !on_rim(m.vertices[edge.first], m.vertices[edge.second]) && holes++ == 0) first = edge;
   if (holes == 0) return;
-  throw std::runtime_error("mesh '" + path + "': open edge from " + point(m.vertices[first.first]) + " to " +
-                           point(m.vertices[first.second]) + " is on neither the outlet rim (z = " + fmt(zmin) +
+  throw std::runtime_error("mesh '" + path + "': open edge from " + fmt(m.vertices[first.first]) + " to " +
+                           fmt(m.vertices[first.second]) + " is on neither the outlet rim (z = " + fmt(zmin) +
                            ") nor the inlet rim (z = " + fmt(zmax) + "), a hole in the wall (" + std::to_string(holes) +
                            (holes == 1 ? " such edge" : " such edges") +
                            "); accepted: a surface open only at its outlet and inlet");
