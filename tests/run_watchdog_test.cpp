@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <limits>
 #include <fstream>
+#include <iomanip>
 #include <string>
 #include <vector>
 
@@ -109,6 +110,37 @@ TEST(RunWatchdog, GrainsPassingThroughEachOtherStopTheDischargeAtTheCheckWithAPo
   EXPECT_EQ(RunFileReader((out / "run.h5").string()).config(), pm.config);
   // The frames before the blow-up stay readable: t = 0 .. 0.09.
   EXPECT_EQ(RunFileReader((out / "run.h5").string()).frames().size(), 10u);
+}
+
+TEST(RunWatchdog, AStepBelowThePairsStabilityLimitButBeyondAChainsBlowsUpOnSpeed) {
+  // Six grains in a row, squeezed 0.01 each between the walls of a box. hopperflow run accepts
+  // dt = 0.0095, 93 % of the limit it checks (a pair's, 2 / sqrt(k_n / m_eff) = 0.0102), but the
+  // chain's fastest mode, 2 sqrt(k_n / m), has omega dt = 2.6 > 2: it grows every step.
+  TempDir dir("watchdog_speed");
+  const fs::path ini = dir.path / "chain.ini", csv = dir.path / "chain.csv";
+  {
+    std::ofstream grains(csv);
+    grains << "x,y,z,vx,vy,vz,wx,wy,wz,diameter\n" << std::setprecision(17);
+    for (int k = 0; k < 6; ++k) grains << 0.495 + 0.99 * k << ",0,0,0,0,0,0,0,0,1\n";
+  }
+  std::ofstream(ini) << "[sample]\nsource = " << csv.string() << "\n"
+                     << "[world]\nwalls = box\nbox = 0 -1 -1 5.94 1 1\ngravity = 0 0 0\n"
+                     << "[contact]\nkn = 1e4\nkt = 1\ndamping_ratio = 0\nfriction = 0\nwall_friction = 0\n"
+                     << "[time]\ndt = 0.0095\nduration = 1\n"
+                     << "[output]\ninterval = 0.1\ncoarse_interval = 0.1\nwindow_start = 0\nwindow_end = 0\n"
+                     << "[run]\nthreads = 1\n";
+  const CommandOutput r = run({ini.string(), "--out", (dir.path / "out").string()});
+  EXPECT_EQ(r.code, 4) << r.out;
+  // g = 0 and the grains at rest: the scale is its floor, sqrt(2 * 10 * 1), the limit ten times it.
+  for (const std::string& part :
+       std::vector<std::string>{"watchdog: grain 0 moves at speed 50.1", "beyond the limit 44.7214",
+                                "watchdog.max_speed_factor = 10 times the free-fall scale 4.47214",
+                                "grain 0 at (-0.00", "at step 17 (time 0.1615) of the discharge"})
+    EXPECT_NE(r.out.find(part), std::string::npos) << "'" << part << "' in: " << r.out;
+  EXPECT_TRUE(fs::exists(dir.path / "out" / "run.postmortem.h5"));
+  // The same chain at dt = 0.004 (omega dt = 1.1) is a sound run.
+  const CommandOutput slower = run({ini.string(), "--out", (dir.path / "slower").string(), "--set", "time.dt=0.004"});
+  EXPECT_EQ(slower.code, 0) << slower.out;
 }
 
 TEST(Watchdog, ANaNVelocityStopsTheNextStepNamingTheGrainByIdWhateverItsSlot) {
