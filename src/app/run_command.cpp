@@ -21,11 +21,15 @@
 #include "io/io_error.hpp"
 #include "in_situ_sampler.hpp"
 #include "sim/run_driver.hpp"
+#include "sim/watchdog.hpp"
 #include "sweep/slurm_job.hpp"
 
 namespace {
 
 std::atomic<bool> g_stop{false};
+// Not 2 (bad input): the input was accepted and the integration went wrong, which scripts and
+// sweeps should tell apart.
+constexpr int kExitBlowUp = 4;
 extern "C" void on_signal(int) { g_stop.store(true); }
 
 const char* kUsage =
@@ -51,7 +55,10 @@ const char* kUsage =
     "Under Slurm, run.log and run.h5's /config name the job: slurm.job_id, slurm.array_job_id,\n"
     "slurm.array_task_id (a resume adds resume.slurm.*); run.log gets a progress line every 30 s.\n"
     "Exit status 2: bad input (the message names the key, the value and what is accepted;\n"
-    "nothing written before is overwritten).\n\n";
+    "nothing written before is overwritten). Exit status 4: the watchdog stopped a blown-up run\n"
+    "(an overlap, a speed or a NaN beyond the watchdog.* limits; the message names the grain, its\n"
+    "position and the step) and wrote the grains of that step to run.postmortem.h5 beside run.h5\n"
+    "(.postmortem.2.h5, ... when that exists).\n\n";
 
 struct Terminal {
   bool quiet = false;
@@ -132,6 +139,14 @@ int hf::app::run_main(int argc, char** argv) {
   });
 
   try {
+    // A zero-byte config is a failed write or a wrong path far more often than a wish for every
+    // default, and every default is the 50,000-grain reference run. (Config::load itself takes
+    // one as the defaults.)
+    std::error_code size_error;
+    if (std::filesystem::file_size(config_path, size_error) == 0 && !size_error)
+      throw hf::ConfigError("config: " + config_path +
+                            ": the file is empty; accepted: an INI file of [section] key = value lines (for every "
+                            "default, one of them, e.g. [run] threads = 2)");
     const hf::Config config = hf::Config::load(config_path, sets);
     hf::check_run_inputs(config, resume);
     const std::string out = config.str("output.file");
@@ -192,6 +207,6 @@ int hf::app::run_main(int argc, char** argv) {
                  "space, then continue with --resume";
     if (log_file) log_file << "\nerror: " << message << '\n';
     std::cerr << "hopperflow run: " << message << '\n';
-    return 2;
+    return dynamic_cast<const hf::BlowUp*>(&e) ? kExitBlowUp : 2;
   }
 }
