@@ -167,7 +167,7 @@ const std::vector<MalformedCase> kCases = {
       "distinct centres"},
      2},
     {"PackingNotHdf5", "p.h5", "x,y,z\n", kRunGrains,
-     {"config: sample.source = '{file}': {file}: opening: unable to open file; accepted: a packing file (*.h5 with "
+     {"config: sample.source = '{file}': {file}: opening: unable to open file (file signature not found); accepted: a packing file (*.h5 with "
       "/grains/diameter, position, velocity, angular_velocity, as fill.h5) or a grain CSV"},
      2},
     {"PackingNaNPosition", "p.h5", "", kRunGrains,
