@@ -79,7 +79,8 @@ SweepPlan read_sweep_plan(const std::string& path) {
       }
     plan.points.push_back(std::move(p));
   }
-  for (const auto& [k, v] : kv) {
+  for (const auto& entry : kv) {
+    const std::string& k = entry.first;  // clang 14 cannot capture a structured binding in the lambda below
     const bool known = k == "base" || k == "key" || k == "values" || k == "out" || k == "set" || k == "analyze" ||
                        (k.rfind("set.", 0) == 0 && std::any_of(plan.points.begin(), plan.points.end(), [&](auto& p) {
                           return "set." + p.value == k;
