@@ -16,6 +16,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # catches it), and a generic build runs on any x86-64 machine.
 option(HOPPERFLOW_NATIVE "Tune for this machine's CPU (-march=native; see the GCC 12 note above)" OFF)
 option(HOPPERFLOW_TESTS "Build the GoogleTest suite" ON)
+option(HOPPERFLOW_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; scripts/fuzz.sh)" OFF)
 
 find_package(PkgConfig REQUIRED)
 # Debian ships a float and a double Bullet behind the same headers; only the
@@ -77,6 +78,10 @@ add_subdirectory(analysis)
 file(GLOB HOPPERFLOW_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
 add_executable(hopperflow ${HOPPERFLOW_APP_SOURCES})
 target_link_libraries(hopperflow PRIVATE hopperflow_lib hopperflow_analysis)
+
+if(HOPPERFLOW_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(HOPPERFLOW_TESTS)
   enable_testing()

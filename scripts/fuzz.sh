@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets of fuzz/ (clang, ASan + UBSan, UB fatal) in build-fuzz/ and runs each
+# for SECONDS (default 60), one after the other, at nice 10. Each target starts from the inputs it
+# found before (build-fuzz/corpus/TARGET/, written by libFuzzer) plus the committed seeds of
+# fuzz/corpus/TARGET/, which it only reads. Crash, leak, timeout and out-of-memory inputs go to
+# build-fuzz/crashes/TARGET/; the run's output to build-fuzz/logs/TARGET.log.
+# Prints a line a target (CPU seconds, executions, coverage, crash files); exits 1 on any finding.
+# usage: scripts/fuzz.sh [SECONDS] [TARGET ...]   (targets: config grain_csv mesh_obj mesh_stl
+#        sweep_plan run_file; default all).  HOPPERFLOW_FUZZ_BUILD: the build folder.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+(($#)) && shift
+targets=("$@")
+((${#targets[@]})) || targets=(config grain_csv mesh_obj mesh_stl sweep_plan run_file)
+build=${HOPPERFLOW_FUZZ_BUILD:-build-fuzz}
+
+CC=clang CXX=clang++ nice -n 10 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DHOPPERFLOW_FUZZ=ON -DHOPPERFLOW_TESTS=OFF >/dev/null
+nice -n 10 cmake --build "$build" -j2 --target "${targets[@]/%/_fuzz}" >/dev/null
+
+status=0
+printf '%-11s %8s %12s %6s %6s %7s  %s\n' target cpu_s executions cov ft corpus findings
+for t in "${targets[@]}"; do
+  corpus=$build/corpus/$t crashes=$build/crashes/$t log=$build/logs/$t.log
+  mkdir -p "$corpus" "$crashes" "$(dirname "$log")"
+  cpu=$build/logs/$t.cpu stamp=$build/logs/$t.start
+  touch "$stamp"  # findings of earlier runs stay in $crashes but count only there
+  # -timeout 10: one input of a few KB taking seconds is a hang worth keeping.
+  rc=0
+  /usr/bin/time -f '%U %S' -o "$cpu" nice -n 10 "$build/fuzz/${t}_fuzz" -max_total_time="$seconds" \
+    -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$crashes/" \
+    "$corpus" "fuzz/corpus/$t" >"$log" 2>&1 || rc=$?
+  last=$(grep -E '^#[0-9]+' "$log" | tail -1 || true)
+  cov=$(sed -nE 's/.* cov: ([0-9]+).*/\1/p' <<<"$last")
+  ft=$(sed -nE 's/.* ft: ([0-9]+).*/\1/p' <<<"$last")
+  execs=$(sed -nE 's/^stat::number_of_executed_units: ([0-9]+)/\1/p' "$log")
+  found=$(find "$crashes" -type f -newer "$stamp" | wc -l)
+  printf '%-11s %8.1f %12s %6s %6s %7s  %s\n' "$t" "$(tail -1 "$cpu" | awk '{print $1 + $2}')" \
+    "${execs:-?}" "${cov:-?}" "${ft:-?}" "$(find "$corpus" -type f | wc -l)" "$found"
+  if ((rc != 0 || found > 0)); then
+    status=1
+    echo "  $t: exit $rc, findings in $crashes/ (log: $log)" >&2
+  fi
+done
+exit "$status"
