@@ -57,6 +57,13 @@ std::string config_error_of(F f) {
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 }  // namespace
 
+// Found by fuzz/sweep_plan_fuzz.cpp: Boost's syntax error escaped read_sweep_plan uncaught.
+TEST(SweepPlan, LineThatIsNoAssignmentIsAConfigErrorNamingTheFile) {
+  const auto path = write_sweep("syntax.ini", "\xff");  // the fuzzer's input, one byte
+  const std::string e = config_error_of([&] { hf::read_sweep_plan(path.string()); });
+  EXPECT_TRUE(has(e, "sweep file '" + path.string() + "'") && has(e, "invalid line")) << e;
+}
+
 TEST(SweepPlan, PointConfigIsTheBaseThenThePointThenTheCommonOverridesAsTheRunResolvesIt) {
   const auto path = write_sweep("r.ini",
                                 "[sweep]\nbase = base.ini\nkey = hopper.angle\nvalues = 40 80\n"

@@ -37,7 +37,12 @@ std::string run_file_of(const SweepPoint& p) { return (fs::path(p.out_dir) / "ru
 SweepPlan read_sweep_plan(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ConfigError("sweep file '" + path + "' cannot be read");
-  const auto parsed = po::parse_config_file(in, po::options_description(), /*allow_unregistered=*/true);
+  po::parsed_options parsed(nullptr);
+  try {
+    parsed = po::parse_config_file(in, po::options_description(), /*allow_unregistered=*/true);
+  } catch (const po::error& e) {  // a line that is no `key = value` nor [section]: the sweep's error, not Boost's
+    throw ConfigError("sweep file '" + path + "': " + e.what());
+  }
   std::map<std::string, std::string> kv;
   for (const auto& o : parsed.options) {
     if (o.string_key.rfind("sweep.", 0) != 0)
