@@ -107,6 +107,16 @@ TEST(Config, IniRoundTripReproducesEveryValue) {
   EXPECT_EQ(hf::Config::load(ini0.path.string()).values(), hf::Config().values());
 }
 
+// The round-trip check of fuzz/config_fuzz.cpp: a value in two pairs of quotes is kept in one pair,
+// which to_ini() wrote bare, so the written file loaded back without them.
+TEST(Config, ValueInQuotesRoundTripsThroughIni) {
+  TempIni ini("[hopper]\nmesh = \"\"a.obj\"\"\n");
+  const auto a = hf::Config::load(ini.path.string());
+  EXPECT_EQ(a.str("hopper.mesh"), "\"a.obj\"");
+  TempIni again(a.to_ini());
+  EXPECT_EQ(hf::Config::load(again.path.string()).str("hopper.mesh"), "\"a.obj\"");
+}
+
 TEST(Config, RealErrorsNameKeyValueAndRange) {
   hf::Config c;
   EXPECT_EQ(error_of([&] { c.set("hopper.angle", "90"); }), "config: hopper.angle = '90': a real number in (0, 90)");

@@ -172,6 +172,10 @@ std::string unquote(const std::string& v) {
   return v;
 }
 
+// A value as to_ini() writes it: one that load() would unquote (a path "a.obj" in quotes, say)
+// gets a pair of quotes more, so that it loads back as it was.
+std::string ini_value(const std::string& v) { return unquote(v) == v ? v : '"' + v + '"'; }
+
 void set_checked(std::map<std::string, std::string>& values, const std::string& name, const std::string& raw,
                  const std::string& where) {
   const std::string v = unquote(trim(raw));
@@ -261,7 +265,8 @@ std::string Config::to_ini() const {
       section = section_of(k.name);
       os << "\n[" << section << "]\n";
     }
-    os << "# " << k.help << "; " << accepted(k) << "\n" << key_part(k.name) << " = " << values_.at(k.name) << '\n';
+    os << "# " << k.help << "; " << accepted(k) << "\n" << key_part(k.name) << " = " << ini_value(values_.at(k.name))
+       << '\n';
   }
   return os.str();
 }
