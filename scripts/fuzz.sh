@@ -28,9 +28,9 @@ for t in "${targets[@]}"; do
   touch "$stamp"  # findings of earlier runs stay in $crashes but count only there
   # -timeout 10: one input of a few KB taking seconds is a hang worth keeping.
   rc=0
-  /usr/bin/time -f '%U %S' -o "$cpu" nice -n 10 "$build/fuzz/${t}_fuzz" -max_total_time="$seconds" \
-    -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$crashes/" \
-    "$corpus" "fuzz/corpus/$t" >"$log" 2>&1 || rc=$?
+  TIMEFORMAT='%U %S'  # bash's own time: user and system CPU seconds of the fuzzer
+  { time nice -n 10 "$build/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+      -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus" "fuzz/corpus/$t" >"$log" 2>&1; } 2>"$cpu" || rc=$?
   last=$(grep -E '^#[0-9]+' "$log" | tail -1 || true)
   cov=$(sed -nE 's/.* cov: ([0-9]+).*/\1/p' <<<"$last")
   ft=$(sed -nE 's/.* ft: ([0-9]+).*/\1/p' <<<"$last")
