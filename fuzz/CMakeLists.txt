@@ -31,7 +31,7 @@ target_link_libraries(hopperflow_fuzz_code PUBLIC Eigen3::Eigen OpenMP::OpenMP_C
   Boost::program_options)
 target_compile_definitions(hopperflow_fuzz_code PUBLIC ${HDF5_DEFINITIONS} HOPPERFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_options(hopperflow_fuzz_code PUBLIC -g -fsanitize=fuzzer-no-link,${HOPPERFLOW_FUZZ_SANITIZE}
-  -fno-sanitize-recover=undefined)
+  -fno-sanitize-recover=undefined -Wno-pass-failed)  # clang keeps eulerian_sampler's omp simd loops scalar under ASan: speed only
 target_link_options(hopperflow_fuzz_code PUBLIC -fsanitize=fuzzer,${HOPPERFLOW_FUZZ_SANITIZE})
 
 add_custom_target(hopperflow_fuzz)

@@ -7,6 +7,8 @@
 # Prints a line a target (CPU seconds, executions, coverage, crash files); exits 1 on any finding.
 # usage: scripts/fuzz.sh [SECONDS] [TARGET ...]   (targets: config grain_csv mesh_obj mesh_stl
 #        sweep_plan run_file; default all).  HOPPERFLOW_FUZZ_BUILD: the build folder.
+#        HOPPERFLOW_FUZZ_KEEP_GOING=1: go on after a finding (libFuzzer's -fork=1 -ignore_crashes=1),
+#        for run_file, where Debian's HDF5 crashes on corrupt files within seconds (docs/RELIABILITY.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -14,6 +16,8 @@ seconds=${1:-60}
 targets=("$@")
 ((${#targets[@]})) || targets=(config grain_csv mesh_obj mesh_stl sweep_plan run_file)
 build=${HOPPERFLOW_FUZZ_BUILD:-build-fuzz}
+keep_going=()
+[ "${HOPPERFLOW_FUZZ_KEEP_GOING:-0}" = 1 ] && keep_going=(-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1)
 
 CC=clang CXX=clang++ nice -n 10 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DHOPPERFLOW_FUZZ=ON -DHOPPERFLOW_TESTS=OFF >/dev/null
@@ -30,11 +34,12 @@ for t in "${targets[@]}"; do
   rc=0
   TIMEFORMAT='%U %S'  # bash's own time: user and system CPU seconds of the fuzzer
   { time nice -n 10 "$build/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-      -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus" "fuzz/corpus/$t" >"$log" 2>&1; } 2>"$cpu" || rc=$?
+      -print_final_stats=1 -artifact_prefix="$crashes/" "${keep_going[@]}" "$corpus" "fuzz/corpus/$t" >"$log" 2>&1; } 2>"$cpu" || rc=$?
   last=$(grep -E '^#[0-9]+' "$log" | tail -1 || true)
   cov=$(sed -nE 's/.* cov: ([0-9]+).*/\1/p' <<<"$last")
   ft=$(sed -nE 's/.* ft: ([0-9]+).*/\1/p' <<<"$last")
   execs=$(sed -nE 's/^stat::number_of_executed_units: ([0-9]+)/\1/p' "$log")
+  [ -n "$execs" ] || execs=$(sed -nE 's/^#([0-9]+).*/\1/p' <<<"$last")  # -fork prints no final stats
   found=$(find "$crashes" -type f -newer "$stamp" | wc -l)
   printf '%-11s %8.1f %12s %6s %6s %7s  %s\n' "$t" "$(tail -1 "$cpu" | awk '{print $1 + $2}')" \
     "${execs:-?}" "${cov:-?}" "${ft:-?}" "$(find "$corpus" -type f | wc -l)" "$found"

@@ -40,3 +40,11 @@ endforeach()
 add_test(NAME KillCampaign.ThreeKillsEachResumedToTheSameBits
   COMMAND ${CMAKE_COMMAND} -E env HOPPERFLOW=$<TARGET_FILE:hopperflow> ${CMAKE_SOURCE_DIR}/scripts/kill_campaign.sh 3 1)
 set_tests_properties(KillCampaign.ThreeKillsEachResumedToTheSameBits PROPERTIES TIMEOUT 300)
+
+# The fuzzers of fuzz/ for 10 s each, their clang build included (docs/RELIABILITY.md "Fuzzing"):
+# a fresh clone runs every reader on its seeds and some thousands of mutations of them. Not
+# run_file: Debian's HDF5 itself crashes on corrupt files within seconds, a finding outside this
+# code that would fail the suite at random; scripts/fuzz.sh runs it by hand.
+add_test(NAME Fuzz.TextAndMeshReadersTenSecondsEachWithoutFinding
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh 10 config grain_csv mesh_obj mesh_stl sweep_plan)
+set_tests_properties(Fuzz.TextAndMeshReadersTenSecondsEachWithoutFinding PROPERTIES TIMEOUT 600)
