@@ -76,6 +76,14 @@ TEST(GrainCsv, ErrorsNameLineAndField) {
             "2: field 1 (x) = 'x': not a finite number");
 }
 
+// The round-trip check of fuzz/grain_csv_fuzz.cpp: the smallest double was accepted as a diameter,
+// and write_grain_csv wrote its radius back as a diameter of 0.
+TEST(GrainCsv, DiameterWhoseRadiusRoundsToZeroIsRefused) {
+  EXPECT_EQ(error_of("0,0,0,0,0,0,0,0,0,5e-324\n"),
+            "1: field 10 (diameter) = '5e-324': its radius (half of it) rounds to 0; accepted: at least 1e-323");
+  EXPECT_EQ(error_of("0,0,0,0,0,0,0,0,0,1e-323\n"), "");
+}
+
 TEST(GrainCsv, MissingFileIsAnError) {
   EXPECT_THROW(hf::read_grain_csv("/nonexistent/grains.csv"), hf::IoError);
 }

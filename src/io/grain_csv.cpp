@@ -72,6 +72,11 @@ Particles read_grain_csv(const std::string& path, double density, std::vector<st
                       "': not a finite number");
     if (!(v[9] > 0))
       throw IoError(where + "field 10 (diameter) = '" + std::string(fields[9]) + "': must be > 0");
+    // Grains keep the radius: a diameter whose half rounds to 0 would be a grain of no size, and
+    // write_grain_csv would write it back as 0, which this reader refuses.
+    if (!(v[9] / 2 > 0))
+      throw IoError(where + "field 10 (diameter) = '" + std::string(fields[9]) +
+                    "': its radius (half of it) rounds to 0; accepted: at least 1e-323");
     p.add(Vec3(v[0], v[1], v[2]), v[9], density, Vec3(v[3], v[4], v[5]), Vec3(v[6], v[7], v[8]));
     if (line_of_grain) line_of_grain->push_back(line_no);
   }
