@@ -12,7 +12,8 @@ std::string& dir_name() {
   static std::string dir;
   return dir;
 }
-// libFuzzer ends with exit(), also after a crash it reported; a run leaves no folder behind.
+// At libFuzzer's normal end (exit()). A sanitizer's report ends the process without it, which is
+// why scripts/fuzz.sh points TMPDIR into its build folder.
 void remove_dir() {
   std::error_code ec;
   std::filesystem::remove_all(dir_name(), ec);

@@ -31,10 +31,15 @@ for t in "${targets[@]}"; do
   cpu=$build/logs/$t.cpu stamp=$build/logs/$t.start
   touch "$stamp"  # findings of earlier runs stay in $crashes but count only there
   # -timeout 10: one input of a few KB taking seconds is a hang worth keeping.
+  # The targets' scratch folders (fuzz/fuzz_input.cpp) go here: a sanitizer's report ends a
+  # fuzzer without its cleanup, and -fork ends many.
+  scratch=$(realpath "$build")/tmp/$t
+  mkdir -p "$scratch"
   rc=0
   TIMEFORMAT='%U %S'  # bash's own time: user and system CPU seconds of the fuzzer
-  { time nice -n 10 "$build/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  { time TMPDIR=$scratch nice -n 10 "$build/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
       -print_final_stats=1 -artifact_prefix="$crashes/" "${keep_going[@]}" "$corpus" "fuzz/corpus/$t" >"$log" 2>&1; } 2>"$cpu" || rc=$?
+  rm -rf "$scratch"
   last=$(grep -E '^#[0-9]+' "$log" | tail -1 || true)
   cov=$(sed -nE 's/.* cov: ([0-9]+).*/\1/p' <<<"$last")
   ft=$(sed -nE 's/.* ft: ([0-9]+).*/\1/p' <<<"$last")
