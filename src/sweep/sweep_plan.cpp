@@ -43,7 +43,7 @@ SweepPlan read_sweep_plan(const std::string& path) {
   po::parsed_options parsed(nullptr);
   try {
     parsed = po::parse_config_file(in, po::options_description(), /*allow_unregistered=*/true);
-  } catch (const po::error& e) {
+  } catch (const po::error& e) {  // what the line check lets through: the sweep's error, not Boost's
     throw ConfigError("sweep file '" + path + "': " + e.what());
   }
   std::map<std::string, std::string> kv;
@@ -95,7 +95,8 @@ SweepPlan read_sweep_plan(const std::string& path) {
       }
     plan.points.push_back(std::move(p));
   }
-  for (const auto& [k, v] : kv) {
+  for (const auto& entry : kv) {
+    const std::string& k = entry.first;  // clang 14 cannot capture a structured binding in the lambda below
     const bool known = k == "base" || k == "key" || k == "values" || k == "out" || k == "set" || k == "analyze" ||
                        (k.rfind("set.", 0) == 0 && std::any_of(plan.points.begin(), plan.points.end(), [&](auto& p) {
                           return "set." + p.value == k;
