@@ -249,7 +249,7 @@ TEST_P(MalformedInput, OneClearMessageANonZeroExitAndEarlierOutputUntouched) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Table, MalformedInput, ::testing::ValuesIn(kCases),
-                         [](const ::testing::TestParamInfo<MalformedCase>& info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<MalformedCase>& row) { return row.param.name; });
 
 // The hole check is a check of holes: the same cone without the missing quad is a hopper.
 TEST(MalformedInputControl, TheIntactConeOfTheHoleCaseIsAccepted) {

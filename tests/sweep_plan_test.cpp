@@ -61,7 +61,7 @@ bool has(const std::string& text, const std::string& part) { return text.find(pa
 TEST(SweepPlan, LineThatIsNoAssignmentIsAConfigErrorNamingTheFile) {
   const auto path = write_sweep("syntax.ini", "\xff");  // the fuzzer's input, one byte
   const std::string e = config_error_of([&] { hf::read_sweep_plan(path.string()); });
-  EXPECT_TRUE(has(e, "sweep file '" + path.string() + "'") && has(e, "invalid line")) << e;
+  EXPECT_TRUE(has(e, "sweep file '" + path.string() + "': line 1: '\\xff' is neither [section] nor key = value")) << e;
 }
 
 TEST(SweepPlan, PointConfigIsTheBaseThenThePointThenTheCommonOverridesAsTheRunResolvesIt) {
