@@ -10,14 +10,6 @@
 
 namespace hf {
 
-namespace {
-struct VertexLess {
-  bool operator()(const Vec3& a, const Vec3& b) const {
-    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
-  }
-};
-}  // namespace
-
 void check_open_only_at_rims(const TriangleMesh& m, const std::string& path, double zmin, double zmax,
                              double tol) {
   // Vertices by position: an OBJ may repeat a vertex under two indices, which is no hole.

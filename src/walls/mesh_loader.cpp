@@ -73,13 +73,7 @@ TriangleMesh load_obj(const std::string& path) {
   return m;
 }
 
-struct VecLess {
-  bool operator()(const Vec3& a, const Vec3& b) const {
-    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
-  }
-};
-
-void add_welded(TriangleMesh& m, std::map<Vec3, std::uint32_t, VecLess>& index, const Vec3 (&tri)[3]) {
+void add_welded(TriangleMesh& m, std::map<Vec3, std::uint32_t, VertexLess>& index, const Vec3 (&tri)[3]) {
   std::array<std::uint32_t, 3> t;
   for (int c = 0; c < 3; ++c) {
     auto [it, fresh] = index.try_emplace(tri[c], static_cast<std::uint32_t>(m.vertices.size()));
@@ -96,7 +90,7 @@ TriangleMesh load_stl(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "cannot be opened");
   TriangleMesh m;
-  std::map<Vec3, std::uint32_t, VecLess> index;
+  std::map<Vec3, std::uint32_t, VertexLess> index;
   char header[84] = {};
   in.read(header, 84);
   std::uint32_t n = 0;

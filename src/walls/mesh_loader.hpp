@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string>
@@ -12,6 +13,14 @@ namespace hf {
 struct TriangleMesh {
   std::vector<Vec3> vertices;
   std::vector<std::array<std::uint32_t, 3>> triangles;
+};
+
+// Vertices ordered by their coordinates, bit for bit equal ones the same: the key of the maps
+// that weld STL vertices and that find an OBJ's repeated vertices.
+struct VertexLess {
+  bool operator()(const Vec3& a, const Vec3& b) const {
+    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+  }
 };
 
 // Reads Wavefront OBJ (v / f records; polygons fanned into triangles; f tokens
