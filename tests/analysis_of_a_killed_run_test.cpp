@@ -79,11 +79,21 @@ TEST(AnalysisOfAKilledRun, AnalysesTheCompleteFramesSaysWhereItStoppedAndMatches
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run had ended by itself";
   const std::string killed = (dir.path / "killed" / "run.h5").string();
+  // The kill can fall between the discharge record of a time and its frame; made certain here by
+  // unlinking the newest frame, so that the discharge record is ahead of the frames.
   double last_frame = 0;
   {
-    analysis::RunFile run(killed);
-    ASSERT_FALSE(run.frames().empty());
-    last_frame = run.frames().back().time;
+    std::string newest;
+    {
+      analysis::RunFile run(killed);
+      ASSERT_GE(run.frames().size(), 2u);
+      newest = run.frames().back().name;
+      last_frame = run.frames()[run.frames().size() - 2].time;
+    }
+    const hid_t f = H5Fopen(killed.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    ASSERT_GE(H5Ldelete(f, ("/frames/" + newest).c_str(), H5P_DEFAULT), 0);
+    H5Fclose(f);
   }
   ASSERT_LT(last_frame, 1.1);
   add_incomplete_frame(killed, last_frame + 0.01);
@@ -91,13 +101,14 @@ TEST(AnalysisOfAKilledRun, AnalysesTheCompleteFramesSaysWhereItStoppedAndMatches
   const auto cut = analysis::analyze_run(killed, settings_for_the_tiny_hopper(NAN, NAN));
   const double stopped = cut.scalar("run_stopped_at");
   ASSERT_TRUE(std::isfinite(stopped));
-  EXPECT_GE(stopped, last_frame);
   EXPECT_LT(stopped, duration);
-  EXPECT_EQ(cut.scalar("window_end"), stopped);
+  // The window ends at the last complete frame, the discharge fit at the last discharge record.
+  EXPECT_GT(stopped, last_frame);
+  EXPECT_EQ(cut.scalar("window_end"), last_frame);
 
   // The same analysis of the whole run over the same window and discharge fit.
   const auto ref = analysis::analyze_run((dir.path / "whole" / "run.h5").string(),
-                                         settings_for_the_tiny_hopper(stopped, stopped));
+                                         settings_for_the_tiny_hopper(last_frame, stopped));
   EXPECT_TRUE(std::isnan(ref.scalar("run_stopped_at")));
   std::size_t compared = 0;
   for (const auto& [key, value] : ref.summary) {

@@ -120,13 +120,17 @@ AnalysisResult analyze_run(const std::string& run_path, const AnalysisSettings& 
   double we = std::isfinite(settings.window_end) ? settings.window_end : run.config_real("output.window_end");
   if (!(we > ws)) throw std::invalid_argument("window [" + text(ws) + ", " + text(we) + "]: the end must be after the start");
   const double stopped_at = run_stopped_at(run);
-  if (std::isfinite(stopped_at) && stopped_at < we) {
+  const bool stopped_in_window = std::isfinite(stopped_at) && stopped_at < we;
+  if (stopped_in_window) we = stopped_at;
+  const EulerianSeries series = eulerian_series(run, hopper, ws, we, settings);
+  if (stopped_in_window) {
+    // A kill between the discharge record of a time and its frame (or in-situ sample) leaves the
+    // discharge a sample ahead: the window ends at the last sample the file holds.
+    we = std::min(we, series.time.back());
     log_warning(run_path + ": the run stopped at t = " + text(stopped_at) + ", before its time.duration = " +
                 run.config_text("time.duration") + " (killed, or still running): the window is cut to [" + text(ws) +
-                ", " + text(stopped_at) + "]");
-    we = stopped_at;
+                ", " + text(we) + "]");
   }
-  const EulerianSeries series = eulerian_series(run, hopper, ws, we, settings);
 
   AnalysisResult out;
   out.run_path = run_path;
