@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <map>
+#include <sstream>
+
+#include "io/content_checksum.hpp"
 
 #include "in_situ_sampler.hpp"
 #include "sampling_settings.hpp"
@@ -53,11 +56,39 @@ EulerianSeries read_eulerian_record(const RunFile& run, const HopperGeometry& ho
   // A kill can leave the fields a row longer than time (written last); cut to the shortest.
   for (const auto& a : axis) rows = std::min(rows, a.size() / std::max<std::size_t>(n_z, 1));
   for (const auto& p : plane) rows = std::min(rows, p.size() / std::max<std::size_t>(per, 1));
+  const bool summed = link_exists(group, "checksum");  // not in a record written before rows had one
+  const std::vector<std::uint64_t> written = summed ? read_uint64(group, "checksum") : std::vector<std::uint64_t>{};
+  if (summed) rows = std::min(rows, written.size());
 
   std::size_t r0 = 0;
   while (r0 < rows && time[r0] < start - 1e-9) ++r0;
   std::size_t r1 = r0;
   while (r1 < rows && time[r1] <= end + 1e-9) ++r1;
+
+  // Each row's checksum (io/series_group.hpp), over its time and the fields in the order of
+  // series_fields.
+  if (summed) {
+    std::vector<std::pair<const double*, std::size_t>> fields;  // [row 0 of the field, values per row]
+    std::istringstream names(recorded.count("series_fields") ? recorded.at("series_fields") : "");
+    for (std::string name; std::getline(names, name, ',');) {
+      const std::size_t before = fields.size();
+      if (name == "surface") fields.push_back({surface.data(), 1});
+      for (int q = 0; q < kAxisQuantities; ++q)
+        if (name == std::string("axis/") + kAxisNames[q]) fields.push_back({axis[q].data(), n_z});
+      for (int q = 0; q < kPlaneQuantities; ++q)
+        if (name == std::string("halfplane/") + kPlaneNames[q]) fields.push_back({plane[q].data(), per});
+      if (fields.size() == before)
+        throw FileError(run.path() + ": " + g + ": series_fields names '" + name + "', not a field of the record");
+    }
+    for (std::size_t t = r0; t < r1; ++t) {
+      ContentChecksum sum;
+      sum.add(time[t]);
+      for (const auto& [row0, count] : fields) sum.add_as_doubles(row0 + t * count, count);
+      if (sum.value() != written[t])
+        throw FileError(run.path() + ": " + g + ": the row at t = " + std::to_string(time[t]) +
+                        " is damaged: its values sum to " + sum.hex() + ", not to the checksum they were written with");
+    }
+  }
   EulerianSeries s;
   s.start(points, r1 - r0);
   for (std::size_t t = r0; t < r1; ++t) {

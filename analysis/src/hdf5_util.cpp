@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <sstream>
 
+#include "io/content_checksum.hpp"
+
 namespace hf::analysis {
 namespace {
 
@@ -182,6 +184,24 @@ std::vector<hsize_t> dataset_dims(hid_t loc, const std::string& name) {
   return dims;
 }
 
+std::string file_name(hid_t obj) {
+  const ssize_t n = H5Fget_name(obj, nullptr, 0);
+  if (n <= 0) return "?";
+  std::string name(static_cast<std::size_t>(n) + 1, '\0');
+  H5Fget_name(obj, name.data(), name.size());
+  name.resize(static_cast<std::size_t>(n));
+  return name;
+}
+
+std::string object_name(hid_t obj) {
+  const ssize_t n = H5Iget_name(obj, nullptr, 0);
+  if (n <= 0) return "?";
+  std::string name(static_cast<std::size_t>(n) + 1, '\0');
+  H5Iget_name(obj, name.data(), name.size());
+  name.resize(static_cast<std::size_t>(n));
+  return name;
+}
+
 namespace {
 template <class T>
 std::vector<T> read_all(hid_t loc, const std::string& name, hid_t memtype) {
@@ -190,6 +210,18 @@ std::vector<T> read_all(hid_t loc, const std::string& name, hid_t memtype) {
   const hssize_t n = H5Sget_simple_extent_npoints(space);
   std::vector<T> out(std::max<hssize_t>(n, 0));
   if (n > 0) check(H5Dread(ds, memtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "reading '" + name + "'");
+  // A dataset written with the checksum of its values (run.h5's frames) is refused when they
+  // changed on disk; HDF5 checksums metadata, not raw data.
+  if (H5Aexists(ds, "checksum") > 0) {
+    H5Id attr(H5Aopen(ds, "checksum", H5P_DEFAULT), H5Aclose, "attribute 'checksum' of '" + name + "'");
+    std::uint64_t written = 0;
+    check(H5Aread(attr, H5T_NATIVE_UINT64, &written), "reading the checksum of '" + name + "'");
+    ContentChecksum sum;
+    sum.add_as_doubles(out.data(), out.size());
+    if (sum.value() != written)
+      throw FileError(file_name(ds) + ": " + object_name(ds) + " is damaged: its values sum to " + sum.hex() +
+                      ", not to the checksum they were written with");
+  }
   return out;
 }
 
@@ -227,6 +259,10 @@ std::vector<double> read_doubles(hid_t loc, const std::string& name) {
 
 std::vector<std::uint32_t> read_uint32(hid_t loc, const std::string& name) {
   return read_all<std::uint32_t>(loc, name, H5T_NATIVE_UINT32);
+}
+
+std::vector<std::uint64_t> read_uint64(hid_t loc, const std::string& name) {
+  return read_all<std::uint64_t>(loc, name, H5T_NATIVE_UINT64);
 }
 
 void write_doubles(hid_t loc, const std::string& name, const std::vector<double>& data,

@@ -47,9 +47,15 @@ void write_double_attribute(hid_t obj, const std::string& name, double value);
 double read_double_attribute(hid_t obj, const std::string& name);
 
 std::vector<hsize_t> dataset_dims(hid_t loc, const std::string& name);
-// Reads a whole dataset converted to double (HDF5 converts float32 and integer types).
+// Reads a whole dataset converted to double (HDF5 converts float32 and integer types). A dataset
+// with a `checksum` attribute (ContentChecksum of its values as float64) is verified: FileError
+// naming the file and the dataset when its values changed on disk.
 std::vector<double> read_doubles(hid_t loc, const std::string& name);
 std::vector<std::uint32_t> read_uint32(hid_t loc, const std::string& name);
+std::vector<std::uint64_t> read_uint64(hid_t loc, const std::string& name);
+// The file an HDF5 object lives in and the object's path in it, for messages.
+std::string file_name(hid_t obj);
+std::string object_name(hid_t obj);
 
 // Writes a float64 (or float32 when `as_float` is set) dataset of the given shape, chunked and
 // compressed when it is large.

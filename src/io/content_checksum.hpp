@@ -35,6 +35,13 @@ class ContentChecksum {
     add_length(m.size());
     for (const auto& [k, v] : m) add(k), add(v);
   }
+  // Values as float64, after their count: a writer of float32 or integer data and a reader that
+  // lets HDF5 convert them to double sum them alike (run.h5's frames and in-situ rows).
+  template <class T>
+  void add_as_doubles(const T* v, std::size_t n) {
+    add_length(n);
+    for (std::size_t i = 0; i < n; ++i) add(static_cast<double>(v[i]));
+  }
   // Bytes without a length prefix, as the fill key has always been made.
   void add_text(const std::string& s) { add_bytes(s.data(), s.size()); }
 

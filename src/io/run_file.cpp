@@ -12,6 +12,7 @@
 
 #include "core/log.hpp"
 #include "io/config_attributes.hpp"
+#include "io/content_checksum.hpp"
 #include "io/h5.hpp"
 #include "io/series_group.hpp"
 #include "io/xdmf.hpp"
@@ -333,7 +334,9 @@ void RunFileWriter::append_frame(double time, const Particles& p, const std::vec
   h5::Id g(h5::check(H5Gcreate_anon(s.file, gcpl, H5P_DEFAULT), path, "creating frame " + name), H5Gclose);
   h5::write_double_attr(g, "time", time, path);
 
-  auto write = [&](const char* ds_name, hid_t file_type, hid_t mem_type, std::size_t cols, const void* data) {
+  // Each dataset carries the checksum of its values (docs/ANALYSIS.md "Checksums in run.h5"),
+  // which the analysis verifies on reading: HDF5 checksums metadata, not raw data.
+  auto write = [&](const char* ds_name, hid_t file_type, hid_t mem_type, std::size_t cols, const auto* data) {
     const hsize_t dims[2] = {n, cols};
     h5::Id space(h5::check(H5Screate_simple(cols ? 2 : 1, dims, nullptr), path, "dataspace"), H5Sclose);
     h5::Id ds(h5::check(H5Dcreate2(g, ds_name, file_type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), path,
@@ -341,6 +344,9 @@ void RunFileWriter::append_frame(double time, const Particles& p, const std::vec
               H5Dclose);
     if (n && H5Dwrite(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
       h5::fail(path, "writing /frames/" + name + "/" + ds_name);
+    ContentChecksum sum;
+    sum.add_as_doubles(data, n * std::max<std::size_t>(cols, 1));
+    h5::write_u64_attr(ds, "checksum", sum.value(), path);
   };
   s.ids.resize(n);
   for (std::size_t r = 0; r < n; ++r) s.ids[r] = p.id[order[r]];
@@ -348,23 +354,25 @@ void RunFileWriter::append_frame(double time, const Particles& p, const std::vec
   // Rounded to float here (to nearest, as a C++ cast) so HDF5 gets the file type as is.
   const bool single = s.float_bytes == 4;
   const hid_t mem_float = single ? H5T_NATIVE_FLOAT : H5T_NATIVE_DOUBLE;
-  auto gather = [&](std::size_t cols, auto&& value) -> const void* {
+  auto write_floats = [&](const char* ds_name, std::size_t cols, auto&& value) {
+    const std::size_t width = std::max<std::size_t>(cols, 1);
     if (single) {
-      s.fbuf.resize(cols * n);
+      s.fbuf.resize(width * n);
       for (std::size_t r = 0; r < n; ++r)
-        for (std::size_t c = 0; c < cols; ++c) s.fbuf[cols * r + c] = static_cast<float>(value(order[r], c));
-      return s.fbuf.data();
+        for (std::size_t c = 0; c < width; ++c) s.fbuf[width * r + c] = static_cast<float>(value(order[r], c));
+      write(ds_name, s.float_type, mem_float, cols, s.fbuf.data());
+      return;
     }
-    s.dbuf.resize(cols * n);
+    s.dbuf.resize(width * n);
     for (std::size_t r = 0; r < n; ++r)
-      for (std::size_t c = 0; c < cols; ++c) s.dbuf[cols * r + c] = value(order[r], c);
-    return s.dbuf.data();
+      for (std::size_t c = 0; c < width; ++c) s.dbuf[width * r + c] = value(order[r], c);
+    write(ds_name, s.float_type, mem_float, cols, s.dbuf.data());
   };
   auto vec = [&](const std::vector<Vec3>& a) { return [&a](std::size_t i, std::size_t c) { return a[i][c]; }; };
-  write("position", s.float_type, mem_float, 3, gather(3, vec(p.position)));
-  write("velocity", s.float_type, mem_float, 3, gather(3, vec(p.velocity)));
-  write("angular_velocity", s.float_type, mem_float, 3, gather(3, vec(p.angular_velocity)));
-  write("diameter", s.float_type, mem_float, 0, gather(1, [&](std::size_t i, std::size_t) { return 2.0 * p.radius[i]; }));
+  write_floats("position", 3, vec(p.position));
+  write_floats("velocity", 3, vec(p.velocity));
+  write_floats("angular_velocity", 3, vec(p.angular_velocity));
+  write_floats("diameter", 0, [&](std::size_t i, std::size_t) { return 2.0 * p.radius[i]; });
   s.coord.resize(n);
   for (std::size_t r = 0; r < n; ++r) s.coord[r] = coordination[order[r]];
   write("coordination", H5T_STD_U16LE, H5T_NATIVE_UINT16, 0, s.coord.data());

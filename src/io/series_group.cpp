@@ -4,12 +4,14 @@
 #include <limits>
 #include <sstream>
 
+#include "io/content_checksum.hpp"
 #include "io/io_error.hpp"
 
 namespace hf {
 namespace {
 
 constexpr const char* kFieldsAttr = "series_fields";
+constexpr const char* kChecksum = "checksum";
 
 // Creates the groups on the way to `rel` under `base` and returns the last one with the leaf name.
 h5::Id parent_of(hid_t base, const std::string& rel, std::string& leaf, const std::string& path) {
@@ -86,6 +88,7 @@ SeriesGroup SeriesGroup::create(hid_t file, const SeriesLayout& layout, const st
     h5::write_dataset(parent, leaf, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, data.size(), 0, data.data(), path);
   }
   s.time_ = create_rows(g, "time", H5T_IEEE_F64LE, {}, false, path);
+  s.checksum_ = create_rows(g, kChecksum, H5T_STD_U64LE, {}, false, path);
   for (const auto& [name, shape] : layout.fields) {
     std::string leaf;
     h5::Id parent = parent_of(g, name, leaf, path);
@@ -106,6 +109,11 @@ SeriesGroup SeriesGroup::open(hid_t file, const std::string& group, const std::s
   std::istringstream names(h5::read_string_attr(g, kFieldsAttr, path));
   std::string name;
   hsize_t len = rows_of(s.time_, path);
+  // A record written before its rows carried checksums continues without them.
+  if (h5::exists(g, kChecksum)) {
+    s.checksum_ = h5::open_dataset(g, kChecksum, path);
+    len = std::min(len, rows_of(s.checksum_, path));
+  }
   while (std::getline(names, name, ',')) {
     s.fields_.push_back(h5::open_dataset(g, name, path));
     s.shapes_.push_back(row_shape_of(s.fields_.back(), path));
@@ -137,6 +145,7 @@ void SeriesGroup::truncate_after(double time) {
   hsize_t keep = 0;
   while (keep < len_ && keep < times.size() && times[keep] <= time) ++keep;
   set_rows(time_, keep, path_);
+  if (checksum_.valid()) set_rows(checksum_, keep, path_);
   for (auto& f : fields_) set_rows(f, keep, path_);
   len_ = keep;
 }
@@ -157,7 +166,18 @@ void SeriesGroup::append(double time, const std::vector<const float*>& rows) {
     throw IoError(path_ + ": " + group_ + ": " + std::to_string(rows.size()) + " rows for " +
                   std::to_string(fields_.size()) + " fields");
   // Fields first, time last: a reader cuts to the length of time, so a row counts once complete.
-  for (std::size_t k = 0; k < fields_.size(); ++k) extend_and_write(fields_[k], shapes_[k], H5T_NATIVE_FLOAT, rows[k]);
+  ContentChecksum sum;
+  sum.add(time);
+  for (std::size_t k = 0; k < fields_.size(); ++k) {
+    extend_and_write(fields_[k], shapes_[k], H5T_NATIVE_FLOAT, rows[k]);
+    hsize_t count = 1;
+    for (hsize_t d : shapes_[k]) count *= d;
+    sum.add_as_doubles(rows[k], count);
+  }
+  if (checksum_.valid()) {
+    const std::uint64_t value = sum.value();
+    extend_and_write(checksum_, {}, H5T_NATIVE_UINT64, &value);
+  }
   extend_and_write(time_, {}, H5T_NATIVE_DOUBLE, &time);
   ++len_;
 }

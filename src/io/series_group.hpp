@@ -4,6 +4,9 @@
 // per field, one row per record; its constant datasets (grids, 1-D float64) and string
 // attributes are written once, at creation. The group's attribute `series_fields` lists the
 // fields, so that a resumed run can find and truncate every such group without knowing it.
+// GROUP/checksum [n] uint64 holds each row's checksum (ContentChecksum of its time, then of each
+// field's values as float64, in the order of `series_fields`), which readers verify: HDF5
+// checksums metadata, not raw data.
 //
 // Crash safety follows the run file's (run_file.hpp): rows are chunks of their own, written
 // once each, and what reaches the disk between flushes is never referenced by the last
@@ -43,7 +46,7 @@ class SeriesGroup {
 
  private:
   std::string path_, group_;
-  h5::Id group_id_, time_;
+  h5::Id group_id_, time_, checksum_;  // checksum_ invalid in a record written before rows had one
   std::vector<h5::Id> fields_;
   std::vector<std::vector<hsize_t>> shapes_;  // row shape of each field
   hsize_t len_ = 0;
