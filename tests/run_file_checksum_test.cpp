@@ -1,7 +1,8 @@
 // run.h5's raw data carries checksums (HDF5 checksums only metadata): every frame dataset the
-// checksum of its values, every row of the in-situ record its own. One bit flipped in a frame's
-// positions, in a row of the record or in a row's checksum is refused by `hopperflow analyze`
-// with a message naming the file and what is damaged; the sound file analyses as before.
+// checksum of its values (as /grains/diameter), every row of the in-situ record its own. One bit
+// flipped in a frame's positions or coordination, in the diameters, in a row of the record or in a
+// row's checksum is refused by `hopperflow analyze` with a message naming the file and what is
+// damaged; the sound file analyses as before.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
@@ -69,7 +70,7 @@ std::string run_tiny_hopper(const TempDir& dir, const std::string& name, const s
   return (dir.path / name / "run.h5").string();
 }
 
-TEST(RunFileChecksum, AFlippedBitInAFramesPositionsIsRefusedNamingTheFileAndTheDataset) {
+TEST(RunFileChecksum, AFlippedBitInAFrameOrInTheDiametersIsRefusedNamingTheFileAndTheDataset) {
   TempDir dir("run_checksum_frames");
   const std::string run_h5 = run_tiny_hopper(dir, "frames", "");
   std::string frame;
@@ -79,12 +80,12 @@ TEST(RunFileChecksum, AFlippedBitInAFramesPositionsIsRefusedNamingTheFileAndTheD
     frame = run.frames()[run.frames().size() / 2].name;
   }
   ASSERT_EQ(refusal(run_h5), "") << "the sound file";
-  for (const std::string dataset : {"position", "coordination"}) {
-    SCOPED_TRACE(dataset);
+  for (const std::string object :
+       {"/frames/" + frame + "/position", "/frames/" + frame + "/coordination", std::string("/grains/diameter")}) {
+    SCOPED_TRACE(object);
     TempDir copy("run_checksum_frames_copy");
     const std::string damaged = (copy.path / "run.h5").string();
     std::filesystem::copy_file(run_h5, damaged);
-    const std::string object = "/frames/" + frame + "/" + dataset;
     flip_a_bit_of_dataset(damaged, object);
     const std::string message = refusal(damaged);
     EXPECT_NE(message.find(damaged + ": " + object + " is damaged: its values sum to "), std::string::npos) << message;

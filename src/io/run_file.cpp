@@ -176,6 +176,9 @@ RunFileWriter::RunFileWriter(const std::string& path, const Config& config, cons
                 H5Dclose);
       if (n && H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, diameter_by_id.data()) < 0)
         h5::fail(path, "writing /grains/diameter");
+      ContentChecksum sum;  // as a frame's datasets (docs/ANALYSIS.md "Checksums in run.h5")
+      sum.add_as_doubles(diameter_by_id.data(), n);
+      h5::write_u64_attr(ds, "checksum", sum.value(), path);
     }
     {
       h5::Id g(h5::check(H5Gcreate2(s.file, "/discharge", H5P_DEFAULT, gcpl, H5P_DEFAULT), path, "creating /discharge"),
