@@ -1,8 +1,8 @@
 // run.h5's raw data carries checksums (HDF5 checksums only metadata): every frame dataset the
-// checksum of its values (as /grains/diameter), every row of the in-situ record its own. One bit
-// flipped in a frame's positions or coordination, in the diameters, in a row of the record or in a
-// row's checksum is refused by `hopperflow analyze` with a message naming the file and what is
-// damaged; the sound file analyses as before.
+// checksum of its values (as /grains/diameter), every row of the in-situ record and every record
+// of the discharge its own. One bit flipped in a frame's positions or coordination, in the
+// diameters, in a row of either record or in a row's checksum is refused by `hopperflow analyze`
+// with a message naming the file and what is damaged; the sound file analyses as before.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
@@ -21,27 +21,28 @@
 namespace hf {
 namespace {
 
-// One bit of row `row` of a chunked dataset whose chunks are single rows (the in-situ record).
-void flip_a_bit_of_row(const std::string& path, const std::string& dataset, hsize_t row) {
+// One bit of byte `byte` of the chunk at `coord` of a chunked dataset, unfiltered or not.
+void flip_a_bit_of_chunk(const std::string& path, const std::string& dataset, hsize_t coord, std::size_t byte) {
   haddr_t at = HADDR_UNDEF;
   {
     const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     ASSERT_GE(f, 0) << path;
     const hid_t d = H5Dopen2(f, dataset.c_str(), H5P_DEFAULT);
     ASSERT_GE(d, 0) << path << ": " << dataset;
-    const hsize_t offset[1] = {row};
+    const hsize_t offset[1] = {coord};
     unsigned mask = 0;
     hsize_t size = 0;
-    ASSERT_GE(H5Dget_chunk_info_by_coord(d, offset, &mask, &at, &size), 0) << dataset << " row " << row;
+    ASSERT_GE(H5Dget_chunk_info_by_coord(d, offset, &mask, &at, &size), 0) << dataset << " chunk " << coord;
+    ASSERT_LT(byte, size) << dataset << " chunk " << coord;
     H5Dclose(d);
     H5Fclose(f);
   }
-  ASSERT_NE(at, HADDR_UNDEF) << path << ": " << dataset << " row " << row << " has no chunk";
+  ASSERT_NE(at, HADDR_UNDEF) << path << ": " << dataset << " chunk " << coord << " is not stored";
   std::fstream io(path, std::ios::in | std::ios::out | std::ios::binary);
-  io.seekg(static_cast<std::streamoff>(at + 2));
+  io.seekg(static_cast<std::streamoff>(at + byte));
   char value = 0;
   io.get(value);
-  io.seekp(static_cast<std::streamoff>(at + 2));
+  io.seekp(static_cast<std::streamoff>(at + byte));
   io.put(static_cast<char>(value ^ 0x04));
 }
 
@@ -109,9 +110,34 @@ TEST(RunFileChecksum, AFlippedBitInARowOfTheInSituRecordOrInItsChecksumIsRefused
     TempDir copy("run_checksum_eulerian_copy");
     const std::string damaged = (copy.path / "run.h5").string();
     std::filesystem::copy_file(run_h5, damaged);
-    flip_a_bit_of_row(damaged, dataset, row);
+    flip_a_bit_of_chunk(damaged, dataset, row, 2);  // a row is a chunk of its own
     const std::string message = refusal(damaged);
     EXPECT_NE(message.find(damaged + ": /eulerian: the row at t = " + std::to_string(time[row]) + " is damaged"),
+              std::string::npos)
+        << message;
+  }
+}
+
+TEST(RunFileChecksum, AFlippedBitInARecordOfTheDischargeOrInItsChecksumIsRefused) {
+  TempDir dir("run_checksum_discharge");
+  const std::string run_h5 = run_tiny_hopper(dir, "frames", "");
+  ASSERT_EQ(refusal(run_h5), "") << "the sound file";
+  std::vector<double> time;
+  {
+    const analysis::H5Id f = analysis::open_file_read(run_h5);
+    time = analysis::read_doubles(f, "/discharge/time");
+    ASSERT_EQ(analysis::read_uint64(f, "/discharge/checksum").size(), time.size());
+  }
+  ASSERT_GE(time.size(), 20u);
+  const std::size_t record = time.size() / 2;
+  for (const std::string dataset : {"/discharge/mass_passed", "/discharge/checksum"}) {
+    SCOPED_TRACE(dataset);
+    TempDir copy("run_checksum_discharge_copy");
+    const std::string damaged = (copy.path / "run.h5").string();
+    std::filesystem::copy_file(run_h5, damaged);
+    flip_a_bit_of_chunk(damaged, dataset, 0, 8 * record + 2);  // 8-byte values, one chunk
+    const std::string message = refusal(damaged);
+    EXPECT_NE(message.find(damaged + ": /discharge: the record at t = " + std::to_string(time[record]) + " is damaged"),
               std::string::npos)
         << message;
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/log.hpp"
+#include "io/content_checksum.hpp"
 
 namespace hf::analysis {
 
@@ -79,12 +80,25 @@ DischargeRecord RunFile::discharge() const {
   // own reader cuts the same way).
   std::size_t n = std::min(r.time.size(), r.mass_passed.size());
   if (counts) n = std::min(n, r.grains_passed.size());
+  const bool summed = counts && link_exists(file_, "/discharge/checksum");  // not in files written before
+  const std::vector<std::uint64_t> written = summed ? read_uint64(file_, "/discharge/checksum") : std::vector<std::uint64_t>{};
+  if (summed) n = std::min(n, written.size());
   if (r.time.size() != n || r.mass_passed.size() != n || (counts && r.grains_passed.size() != n)) {
     log_warning(path_ + ": /discharge datasets differ in length (interrupted run); using the first " +
                 std::to_string(n) + " records");
     r.time.resize(n);
     r.mass_passed.resize(n);
     if (counts) r.grains_passed.resize(n);
+  }
+  // Each record's checksum: its time, grains passed and mass passed (docs/ANALYSIS.md).
+  for (std::size_t i = 0; summed && i < n; ++i) {
+    ContentChecksum sum;
+    sum.add(r.time[i]);
+    sum.add(r.grains_passed[i]);
+    sum.add(r.mass_passed[i]);
+    if (sum.value() != written[i])
+      throw FileError(path_ + ": /discharge: the record at t = " + std::to_string(r.time[i]) +
+                      " is damaged: its values sum to " + sum.hex() + ", not to the checksum they were written with");
   }
   return r;
 }

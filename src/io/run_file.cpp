@@ -25,6 +25,8 @@ constexpr hsize_t kDischargeChunk = 16384;  // records per chunk: new chunks (in
 constexpr unsigned kFramesPerNode = 2048;   // entries of a symbol-table node of /frames
 constexpr std::size_t kFrameHeapBytes = 128 * 1024;  // name heap of /frames: 16384 names of 8 bytes
 const char* const kDischargeNames[3] = {"/discharge/time", "/discharge/grains_passed", "/discharge/mass_passed"};
+// Each record's checksum (docs/ANALYSIS.md "Checksums in run.h5"); absent in files written before.
+const char* const kDischargeChecksum = "/discharge/checksum";
 
 std::string frame_name(std::size_t index) {
   char buf[32];
@@ -82,6 +84,7 @@ struct RunFileWriter::State {
   h5::Id file;
   h5::Id frames;
   h5::Id discharge[3];
+  h5::Id discharge_checksum;  // invalid in a file written before records had one
   std::map<std::string, SeriesGroup> series;
   hid_t float_type = H5T_IEEE_F32LE;
   int float_bytes = 4;
@@ -102,26 +105,37 @@ struct RunFileWriter::State {
     float_type = p == "float64" ? H5T_IEEE_F64LE : H5T_IEEE_F32LE;
   }
   void write_pending();
+  void write_rows(hid_t ds, hid_t mem_type, hsize_t n, const void* data, const char* name);
   void flush_all();
   void require_open() const {
     if (!file.valid()) throw IoError(path + ": run file already closed");
   }
 };
 
+void RunFileWriter::State::write_rows(hid_t ds, hid_t mem_type, hsize_t n, const void* data, const char* name) {
+  const hsize_t new_len = discharge_len + n;
+  if (H5Dset_extent(ds, &new_len) < 0) h5::fail(path, std::string("extending ") + name);
+  h5::Id fspace(h5::check(H5Dget_space(ds), path, "dataspace"), H5Sclose);
+  H5Sselect_hyperslab(fspace, H5S_SELECT_SET, &discharge_len, nullptr, &n, nullptr);
+  h5::Id mspace(h5::check(H5Screate_simple(1, &n, nullptr), path, "dataspace"), H5Sclose);
+  if (H5Dwrite(ds, mem_type, mspace, fspace, H5P_DEFAULT, data) < 0) h5::fail(path, std::string("writing ") + name);
+}
+
 void RunFileWriter::State::write_pending() {
   const hsize_t n = pending[0].size();
   if (n == 0) return;
-  const hsize_t new_len = discharge_len + n;
-  for (int k = 0; k < 3; ++k) {
-    if (H5Dset_extent(discharge[k], &new_len) < 0) h5::fail(path, std::string("extending ") + kDischargeNames[k]);
-    h5::Id fspace(h5::check(H5Dget_space(discharge[k]), path, "dataspace"), H5Sclose);
-    H5Sselect_hyperslab(fspace, H5S_SELECT_SET, &discharge_len, nullptr, &n, nullptr);
-    h5::Id mspace(h5::check(H5Screate_simple(1, &n, nullptr), path, "dataspace"), H5Sclose);
-    if (H5Dwrite(discharge[k], H5T_NATIVE_DOUBLE, mspace, fspace, H5P_DEFAULT, pending[k].data()) < 0)
-      h5::fail(path, std::string("writing ") + kDischargeNames[k]);
-    pending[k].clear();
+  for (int k = 0; k < 3; ++k) write_rows(discharge[k], H5T_NATIVE_DOUBLE, n, pending[k].data(), kDischargeNames[k]);
+  if (discharge_checksum.valid()) {
+    std::vector<std::uint64_t> sums(n);
+    for (hsize_t r = 0; r < n; ++r) {
+      ContentChecksum sum;
+      for (int k = 0; k < 3; ++k) sum.add(pending[k][r]);
+      sums[r] = sum.value();
+    }
+    write_rows(discharge_checksum, H5T_NATIVE_UINT64, n, sums.data(), kDischargeChecksum);
   }
-  discharge_len = new_len;
+  for (auto& p : pending) p.clear();
+  discharge_len += n;
 }
 
 void RunFileWriter::State::flush_all() {
@@ -192,6 +206,10 @@ RunFileWriter::RunFileWriter(const std::string& path, const Config& config, cons
                                                      chunked, H5P_DEFAULT),
                                           path, std::string("creating ") + kDischargeNames[k]),
                                 H5Dclose);
+      s.discharge_checksum = h5::Id(h5::check(H5Dcreate2(s.file, kDischargeChecksum, H5T_STD_U64LE, space, H5P_DEFAULT,
+                                                         chunked, H5P_DEFAULT),
+                                              path, std::string("creating ") + kDischargeChecksum),
+                                    H5Dclose);
     }
     {
       // A name heap big enough for kFrameHeapBytes / 8 frames is never moved (see append_frame).
@@ -209,6 +227,7 @@ RunFileWriter::RunFileWriter(const std::string& path, const Config& config, cons
   } catch (...) {
     s.frames.reset();
     for (auto& d : s.discharge) d.reset();
+    s.discharge_checksum.reset();
     s.file.reset();
     ::unlink(tmp.c_str());
     throw;
@@ -264,11 +283,17 @@ RunFileWriter RunFileWriter::reopen_for_resume(const std::string& path, double t
     s->discharge[k] = h5::open_dataset(s->file, kDischargeNames[k], path);
     len = std::min<hsize_t>(len, h5::dataset_dims(s->file, kDischargeNames[k], path).at(0));
   }
+  if (h5::exists(s->file, kDischargeChecksum)) {
+    s->discharge_checksum = h5::open_dataset(s->file, kDischargeChecksum, path);
+    len = std::min<hsize_t>(len, h5::dataset_dims(s->file, kDischargeChecksum, path).at(0));
+  }
   const auto times = h5::read_doubles(s->file, kDischargeNames[0], path);
   hsize_t keep = 0;
   while (keep < len && times[keep] <= time) ++keep;
   for (auto& d : s->discharge)
     if (H5Dset_extent(d, &keep) < 0) h5::fail(path, "truncating the discharge record");
+  if (s->discharge_checksum.valid() && H5Dset_extent(s->discharge_checksum, &keep) < 0)
+    h5::fail(path, "truncating the discharge record");
   s->discharge_len = keep;
   for (const auto& group : SeriesGroup::find_all(s->file, path)) {
     SeriesGroup g = SeriesGroup::open(s->file, group, path);
@@ -430,6 +455,7 @@ void RunFileWriter::close() {
   s_->flush_all();
   s_->frames.reset();
   for (auto& d : s_->discharge) d.reset();
+  s_->discharge_checksum.reset();
   s_->series.clear();
   const hid_t f = s_->file.release();  // closed here with a checked call
   if (H5Fclose(f) < 0) h5::fail(s_->path, "closing");
