@@ -1,11 +1,21 @@
 #pragma once
 // Damage made on purpose: one bit of a dataset's stored bytes flipped in place, where HDF5 keeps
-// them (a contiguous dataset), as a disk or a copy would.
+// them (a contiguous dataset, or a chunk of a chunked one), as a disk or a copy would.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
 #include <fstream>
 #include <string>
+
+// Flips bit `mask` of the byte at `address` of the file.
+inline void flip_a_bit_at(const std::string& path, haddr_t address, char mask = 0x10) {
+  std::fstream io(path, std::ios::in | std::ios::out | std::ios::binary);
+  io.seekg(static_cast<std::streamoff>(address));
+  char value = 0;
+  io.get(value);
+  io.seekp(static_cast<std::streamoff>(address));
+  io.put(static_cast<char>(value ^ mask));
+}
 
 inline void flip_a_bit_of_dataset(const std::string& path, const std::string& dataset, std::size_t byte = 3) {
   haddr_t at = HADDR_UNDEF;
@@ -19,10 +29,25 @@ inline void flip_a_bit_of_dataset(const std::string& path, const std::string& da
     H5Fclose(f);
   }
   ASSERT_NE(at, HADDR_UNDEF) << path << ": " << dataset << " has no contiguous storage";
-  std::fstream io(path, std::ios::in | std::ios::out | std::ios::binary);
-  io.seekg(static_cast<std::streamoff>(at + byte));
-  char value = 0;
-  io.get(value);
-  io.seekp(static_cast<std::streamoff>(at + byte));
-  io.put(static_cast<char>(value ^ 0x10));
+  flip_a_bit_at(path, at + byte);
+}
+
+// The same in the stored chunk at `coord` of a one-dimensional chunked dataset.
+inline void flip_a_bit_of_chunk(const std::string& path, const std::string& dataset, hsize_t coord, std::size_t byte) {
+  haddr_t at = HADDR_UNDEF;
+  {
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(f, 0) << path;
+    const hid_t d = H5Dopen2(f, dataset.c_str(), H5P_DEFAULT);
+    ASSERT_GE(d, 0) << path << ": " << dataset;
+    const hsize_t offset[1] = {coord};
+    unsigned mask = 0;
+    hsize_t size = 0;
+    ASSERT_GE(H5Dget_chunk_info_by_coord(d, offset, &mask, &at, &size), 0) << dataset << " chunk " << coord;
+    ASSERT_LT(byte, size) << dataset << " chunk " << coord;
+    H5Dclose(d);
+    H5Fclose(f);
+  }
+  ASSERT_NE(at, HADDR_UNDEF) << path << ": " << dataset << " chunk " << coord << " is not stored";
+  flip_a_bit_at(path, at + byte);
 }

@@ -21,31 +21,6 @@
 namespace hf {
 namespace {
 
-// One bit of byte `byte` of the chunk at `coord` of a chunked dataset, unfiltered or not.
-void flip_a_bit_of_chunk(const std::string& path, const std::string& dataset, hsize_t coord, std::size_t byte) {
-  haddr_t at = HADDR_UNDEF;
-  {
-    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    ASSERT_GE(f, 0) << path;
-    const hid_t d = H5Dopen2(f, dataset.c_str(), H5P_DEFAULT);
-    ASSERT_GE(d, 0) << path << ": " << dataset;
-    const hsize_t offset[1] = {coord};
-    unsigned mask = 0;
-    hsize_t size = 0;
-    ASSERT_GE(H5Dget_chunk_info_by_coord(d, offset, &mask, &at, &size), 0) << dataset << " chunk " << coord;
-    ASSERT_LT(byte, size) << dataset << " chunk " << coord;
-    H5Dclose(d);
-    H5Fclose(f);
-  }
-  ASSERT_NE(at, HADDR_UNDEF) << path << ": " << dataset << " chunk " << coord << " is not stored";
-  std::fstream io(path, std::ios::in | std::ios::out | std::ios::binary);
-  io.seekg(static_cast<std::streamoff>(at + byte));
-  char value = 0;
-  io.get(value);
-  io.seekp(static_cast<std::streamoff>(at + byte));
-  io.put(static_cast<char>(value ^ 0x04));
-}
-
 analysis::AnalysisSettings tiny_hopper_settings() {
   analysis::AnalysisSettings s;
   s.probe_z = 4;
@@ -71,6 +46,25 @@ std::string run_tiny_hopper(const TempDir& dir, const std::string& name, const s
   return (dir.path / name / "run.h5").string();
 }
 
+// A copy of `run_h5` damaged by `flip` (given the copy's path); what `analyze` says of it.
+template <class Flip>
+std::string refusal_of_a_copy(const std::string& run_h5, Flip&& flip) {
+  TempDir copy("run_checksum_copy");
+  const std::string damaged = (copy.path / "run.h5").string();
+  std::filesystem::copy_file(run_h5, damaged);
+  flip(damaged);
+  return refusal(damaged);
+}
+
+// The times of a record (/eulerian or /discharge), after checking it has a checksum per row.
+std::vector<double> record_times(const std::string& run_h5, const std::string& group) {
+  const analysis::H5Id f = analysis::open_file_read(run_h5);
+  std::vector<double> time = analysis::read_doubles(f, group + "/time");
+  EXPECT_EQ(analysis::read_uint64(f, group + "/checksum").size(), time.size());
+  EXPECT_GE(time.size(), 20u);
+  return time;
+}
+
 TEST(RunFileChecksum, AFlippedBitInAFrameOrInTheDiametersIsRefusedNamingTheFileAndTheDataset) {
   TempDir dir("run_checksum_frames");
   const std::string run_h5 = run_tiny_hopper(dir, "frames", "");
@@ -81,14 +75,13 @@ TEST(RunFileChecksum, AFlippedBitInAFrameOrInTheDiametersIsRefusedNamingTheFileA
     frame = run.frames()[run.frames().size() / 2].name;
   }
   ASSERT_EQ(refusal(run_h5), "") << "the sound file";
-  for (const std::string object :
+  for (const std::string& object :
        {"/frames/" + frame + "/position", "/frames/" + frame + "/coordination", std::string("/grains/diameter")}) {
-    SCOPED_TRACE(object);
-    TempDir copy("run_checksum_frames_copy");
-    const std::string damaged = (copy.path / "run.h5").string();
-    std::filesystem::copy_file(run_h5, damaged);
-    flip_a_bit_of_dataset(damaged, object);
-    const std::string message = refusal(damaged);
+    std::string damaged;
+    const std::string message = refusal_of_a_copy(run_h5, [&](const std::string& copy) {
+      damaged = copy;
+      flip_a_bit_of_dataset(copy, object);
+    });
     EXPECT_NE(message.find(damaged + ": " + object + " is damaged: its values sum to "), std::string::npos) << message;
   }
 }
@@ -97,24 +90,15 @@ TEST(RunFileChecksum, AFlippedBitInARowOfTheInSituRecordOrInItsChecksumIsRefused
   TempDir dir("run_checksum_eulerian");
   const std::string run_h5 = run_tiny_hopper(dir, "eulerian", "eulerian = on\n");
   ASSERT_EQ(refusal(run_h5), "") << "the sound file";
-  std::vector<double> time;
-  {
-    const analysis::H5Id f = analysis::open_file_read(run_h5);
-    time = analysis::read_doubles(f, "/eulerian/time");
-    ASSERT_EQ(analysis::read_uint64(f, "/eulerian/checksum").size(), time.size());
-  }
-  ASSERT_GE(time.size(), 20u);
+  const std::vector<double> time = record_times(run_h5, "/eulerian");
   const hsize_t row = time.size() / 2;
   for (const std::string dataset : {"/eulerian/surface", "/eulerian/checksum"}) {
-    SCOPED_TRACE(dataset);
-    TempDir copy("run_checksum_eulerian_copy");
-    const std::string damaged = (copy.path / "run.h5").string();
-    std::filesystem::copy_file(run_h5, damaged);
-    flip_a_bit_of_chunk(damaged, dataset, row, 2);  // a row is a chunk of its own
-    const std::string message = refusal(damaged);
-    EXPECT_NE(message.find(damaged + ": /eulerian: the row at t = " + std::to_string(time[row]) + " is damaged"),
+    const std::string message = refusal_of_a_copy(run_h5, [&](const std::string& copy) {
+      flip_a_bit_of_chunk(copy, dataset, row, 2);  // a row is a chunk of its own
+    });
+    EXPECT_NE(message.find(": /eulerian: the row at t = " + std::to_string(time[row]) + " is damaged"),
               std::string::npos)
-        << message;
+        << dataset << ": " << message;
   }
 }
 
@@ -122,24 +106,15 @@ TEST(RunFileChecksum, AFlippedBitInARecordOfTheDischargeOrInItsChecksumIsRefused
   TempDir dir("run_checksum_discharge");
   const std::string run_h5 = run_tiny_hopper(dir, "frames", "");
   ASSERT_EQ(refusal(run_h5), "") << "the sound file";
-  std::vector<double> time;
-  {
-    const analysis::H5Id f = analysis::open_file_read(run_h5);
-    time = analysis::read_doubles(f, "/discharge/time");
-    ASSERT_EQ(analysis::read_uint64(f, "/discharge/checksum").size(), time.size());
-  }
-  ASSERT_GE(time.size(), 20u);
+  const std::vector<double> time = record_times(run_h5, "/discharge");
   const std::size_t record = time.size() / 2;
   for (const std::string dataset : {"/discharge/mass_passed", "/discharge/checksum"}) {
-    SCOPED_TRACE(dataset);
-    TempDir copy("run_checksum_discharge_copy");
-    const std::string damaged = (copy.path / "run.h5").string();
-    std::filesystem::copy_file(run_h5, damaged);
-    flip_a_bit_of_chunk(damaged, dataset, 0, 8 * record + 2);  // 8-byte values, one chunk
-    const std::string message = refusal(damaged);
-    EXPECT_NE(message.find(damaged + ": /discharge: the record at t = " + std::to_string(time[record]) + " is damaged"),
+    const std::string message = refusal_of_a_copy(run_h5, [&](const std::string& copy) {
+      flip_a_bit_of_chunk(copy, dataset, 0, 8 * record + 2);  // 8-byte values, all in the first chunk
+    });
+    EXPECT_NE(message.find(": /discharge: the record at t = " + std::to_string(time[record]) + " is damaged"),
               std::string::npos)
-        << message;
+        << dataset << ": " << message;
   }
 }
 

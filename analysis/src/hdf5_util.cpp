@@ -184,23 +184,20 @@ std::vector<hsize_t> dataset_dims(hid_t loc, const std::string& name) {
   return dims;
 }
 
-std::string file_name(hid_t obj) {
-  const ssize_t n = H5Fget_name(obj, nullptr, 0);
+namespace {
+// H5Fget_name and H5Iget_name: the length first, then the text.
+std::string name_of(ssize_t (*get)(hid_t, char*, size_t), hid_t obj) {
+  const ssize_t n = get(obj, nullptr, 0);
   if (n <= 0) return "?";
   std::string name(static_cast<std::size_t>(n) + 1, '\0');
-  H5Fget_name(obj, name.data(), name.size());
+  get(obj, name.data(), name.size());
   name.resize(static_cast<std::size_t>(n));
   return name;
 }
+}  // namespace
 
-std::string object_name(hid_t obj) {
-  const ssize_t n = H5Iget_name(obj, nullptr, 0);
-  if (n <= 0) return "?";
-  std::string name(static_cast<std::size_t>(n) + 1, '\0');
-  H5Iget_name(obj, name.data(), name.size());
-  name.resize(static_cast<std::size_t>(n));
-  return name;
-}
+std::string file_name(hid_t obj) { return name_of(H5Fget_name, obj); }
+std::string object_name(hid_t obj) { return name_of(H5Iget_name, obj); }
 
 namespace {
 template <class T>
