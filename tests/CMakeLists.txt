@@ -49,6 +49,11 @@ add_test(NAME KillCampaign.ThreeKillsEachResumedToTheSameBits
   COMMAND ${CMAKE_COMMAND} -E env HOPPERFLOW=$<TARGET_FILE:hopperflow> ${CMAKE_SOURCE_DIR}/scripts/kill_campaign.sh 3 1)
 set_tests_properties(KillCampaign.ThreeKillsEachResumedToTheSameBits PROPERTIES TIMEOUT 300)
 
+# The study's committed summaries put back as finished points (scripts/restore_study_points.sh)
+# give the committed fit again (docs/STUDY.md "Across sessions").
+add_test(NAME RestoreStudyPoints.CommittedSummariesGiveTheCommittedFitAndOverwriteNothing
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/restore_study_points_test.sh $<TARGET_FILE:hopperflow>)
+
 # The fuzzers of fuzz/ for 10 s each, their clang build included (docs/RELIABILITY.md "Fuzzing"):
 # a fresh clone runs every reader on its seeds and some thousands of mutations of them. Not
 # run_file: Debian's HDF5 itself crashes on corrupt files within seconds, a finding outside this

@@ -4,11 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "hdf5_util.hpp"
 #include "read_text_file.hpp"
 #include "study_table.hpp"
+#include "sweep_results.hpp"
 #include "synthetic_study.hpp"
 #include "temp_dir.hpp"
 
@@ -89,4 +93,57 @@ TEST(StudyTable, ARefusedFitIsWrittenAsRefusedWithItsReason) {
   EXPECT_NE(json.find("\"status\": \"refused\""), std::string::npos) << json;
   EXPECT_NE(json.find("every usable point has H = 9, so b is not determined"), std::string::npos) << json;
   EXPECT_NE(json.find("\"a\": null"), std::string::npos) << json;
+}
+
+// Points of an earlier session whose analysis.h5 is gone but whose summary.json was committed and
+// restored (scripts/restore_study_points.sh): the same rows, regimes and fit, to summary.json's
+// 12 significant digits, each row saying where it came from.
+TEST(StudyTable, TheSameRowsAndFitFromTheSummariesAloneWhenTheAnalysisFilesAreGone) {
+  TempDir dir("study_from_summaries");
+  write_small_study_points(dir.path);
+  const StudyTable from_h5 = write_study_table(small_study_series(dir.path), (dir.path / "out_h5").string());
+  for (const auto& e : fs::recursive_directory_iterator(dir.path))
+    if (e.path().filename() == "analysis.h5" && e.path().string().find("out_h5") == std::string::npos)
+      fs::remove(e.path());
+  const StudyTable from_json = write_study_table(small_study_series(dir.path), (dir.path / "out_json").string());
+  EXPECT_EQ(from_json.rows, from_h5.rows);
+  EXPECT_EQ(from_json.missing, from_h5.missing);
+  ASSERT_TRUE(from_json.fit.fitted) << from_json.fit.refusal;
+  EXPECT_EQ(from_json.fit.used.size(), from_h5.fit.used.size());
+  EXPECT_EQ(from_json.fit.unusable.size(), from_h5.fit.unusable.size());
+  EXPECT_NEAR(from_json.fit.a, from_h5.fit.a, 1e-10);
+  EXPECT_NEAR(from_json.fit.b, from_h5.fit.b, 1e-10);
+  EXPECT_NEAR(from_json.fit.c / from_h5.fit.c, 1, 1e-10);
+
+  auto lines = [](const fs::path& csv) {
+    std::istringstream in(read_text_file(csv));
+    std::vector<std::string> out;
+    for (std::string line; std::getline(in, line);) out.push_back(line);
+    return out;
+  };
+  auto fields = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::istringstream in(line);
+    for (std::string f; std::getline(in, f, ',');) out.push_back(f);
+    return out;
+  };
+  const auto a = lines(dir.path / "out_h5" / "study_table.csv"), b = lines(dir.path / "out_json" / "study_table.csv");
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a[0], b[0]) << "the same columns";
+  const auto header = fields(a[0]);
+  for (std::size_t row = 1; row < a.size(); ++row) {
+    const auto x = fields(a[row]), y = fields(b[row]);
+    ASSERT_EQ(x.size(), y.size()) << a[row] << "\n" << b[row];
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      if (header[k] == "wall_seconds") continue;  // from run.log, which neither kind of point has here
+      double u = 0, v = 0;
+      if (is_number(x[k], u) && is_number(y[k], v) && std::isfinite(u))
+        EXPECT_NEAR(v, u, 1e-11 * std::abs(u)) << header[k] << " of row " << row;
+      else
+        EXPECT_EQ(y[k], x[k]) << header[k] << " of row " << row;
+    }
+  }
+  const H5Id h5 = open_file_read((dir.path / "out_json" / "study_table.h5").string());
+  H5Id row = open_group(h5, "/points/0");
+  EXPECT_EQ(read_attributes_as_text(row).at("provenance.row_source"), "summary.json");
 }

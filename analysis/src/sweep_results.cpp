@@ -8,6 +8,7 @@
 #include <set>
 
 #include "hdf5_util.hpp"
+#include "json_read.hpp"
 
 namespace hf::analysis {
 namespace {
@@ -25,6 +26,44 @@ std::map<std::string, std::string> group_attributes(hid_t file, const std::strin
   if (!link_exists(file, group)) return {};
   H5Id g = open_group(file, group);
   return read_attributes_as_text(g);
+}
+
+// A JSON value as the text an HDF5 attribute of analysis.h5 reads as: null is NaN there.
+std::string attribute_text(const JsonValue& v) { return v.kind == JsonValue::Kind::Null ? "nan" : v.text; }
+
+std::map<std::string, std::string> object_texts(const JsonValue& object) {
+  std::map<std::string, std::string> out;
+  for (const auto& [k, v] : object.members) out[k] = attribute_text(v);
+  return out;
+}
+
+// A point's row from its summary.json alone, when its analysis.h5 is gone (a point of an earlier
+// session whose summary was committed and restored): summary.json's numbers carry 12 significant
+// digits, and the row's provenance says where it came from.
+TableRow row_from_summary_json(const fs::path& path) {
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in.good() && !in.eof()) throw FileError(path.string() + ": cannot be read");
+  JsonValue doc;
+  try {
+    doc = parse_json(text);
+  } catch (const std::invalid_argument& e) {
+    throw FileError(path.string() + ": " + e.what());
+  }
+  if (doc.kind != JsonValue::Kind::Object) throw FileError(path.string() + ": not a JSON object");
+  TableRow r;
+  for (const auto& [k, v] : doc.members) {
+    if (v.kind == JsonValue::Kind::Object) {
+      if (k == "config") r.config = object_texts(v);
+      if (k == "settings") r.settings = object_texts(v);
+      if (k == "provenance") r.provenance = object_texts(v);
+    } else if (v.kind != JsonValue::Kind::Array) {
+      r.summary[k] = attribute_text(v);
+    }
+  }
+  if (r.summary.empty() || r.config.empty()) throw FileError(path.string() + ": not an analysis summary (no numbers or no config)");
+  r.provenance["row_source"] = "summary.json";
+  return r;
 }
 
 }  // namespace
@@ -59,21 +98,25 @@ std::vector<TableRow> read_series_rows(const std::string& series, const std::str
                                        const std::vector<SeriesPoint>& points, std::vector<std::string>* missing) {
   std::vector<TableRow> rows;
   for (const auto& p : points) {
-    const fs::path analysis = fs::path(p.dir) / "analysis.h5";
-    if (!fs::exists(analysis)) {
+    const fs::path analysis = fs::path(p.dir) / "analysis.h5", summary = fs::path(p.dir) / "summary.json";
+    const fs::path run_log = fs::path(p.dir) / "run.log";
+    TableRow r;
+    if (fs::exists(analysis)) {
+      const H5Id file = open_file_read(analysis.string());
+      r.summary = group_attributes(file, "/summary");
+      r.config = group_attributes(file, "/config");
+      r.settings = group_attributes(file, "/settings");
+      r.provenance = group_attributes(file, "/provenance");
+    } else if (fs::exists(summary)) {
+      r = row_from_summary_json(summary);
+    } else {
       if (missing) missing->push_back(p.value);
       continue;
     }
-    const H5Id file = open_file_read(analysis.string());
-    TableRow r;
     r.series = series;
     r.key = key;
     r.value = p.value;
-    r.summary = group_attributes(file, "/summary");
-    r.config = group_attributes(file, "/config");
-    r.settings = group_attributes(file, "/settings");
-    r.provenance = group_attributes(file, "/provenance");
-    r.wall_seconds = run_wall_seconds((fs::path(p.dir) / "run.log").string());
+    r.wall_seconds = fs::exists(run_log) ? run_wall_seconds(run_log.string()) : NAN;
     rows.push_back(std::move(r));
   }
   return rows;

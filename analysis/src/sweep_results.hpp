@@ -17,7 +17,7 @@ namespace hf::analysis {
 
 struct SeriesPoint {
   std::string value;  // the varied key's value, as the sweep file gives it
-  std::string dir;    // the point's folder: analysis.h5, run.log
+  std::string dir;    // the point's folder: analysis.h5 (or summary.json), run.log
 };
 
 // One row: a point's series, key, value, its analysis' /summary, /config, /settings, /provenance.
@@ -28,7 +28,10 @@ struct TableRow {
   std::string regime() const;  // "periodic" when period_velocity_status is periodic, else "aperiodic"
 };
 
-// The rows of the points that have an analysis.h5 (the others are named on `missing`).
+// The rows of the points that have an analysis.h5, or else a summary.json (a point of an earlier
+// session restored from the summaries committed with the study: scripts/restore_study_points.sh;
+// its numbers carry summary.json's 12 digits, provenance.row_source says so, and its wall time is
+// NaN without its run.log). The others are named on `missing`.
 std::vector<TableRow> read_series_rows(const std::string& series, const std::string& key,
                                        const std::vector<SeriesPoint>& points, std::vector<std::string>* missing = nullptr);
 
