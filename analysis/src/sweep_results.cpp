@@ -42,8 +42,8 @@ std::map<std::string, std::string> object_texts(const JsonValue& object) {
 // digits, and the row's provenance says where it came from.
 TableRow row_from_summary_json(const fs::path& path) {
   std::ifstream in(path);
+  if (!in) throw FileError(path.string() + ": cannot be opened");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (!in.good() && !in.eof()) throw FileError(path.string() + ": cannot be read");
   JsonValue doc;
   try {
     doc = parse_json(text);
