@@ -3,7 +3,8 @@
 # look for them, from the summaries committed with the study (docs/study/points/<series>/<key>=<value>.json):
 # each becomes <the series' out>/<key>=<value>/summary.json. The sweep then counts the point as
 # finished (--resume skips it, --status says finished) and its table takes the row from that
-# summary (12 significant digits, provenance.row_source = summary.json, wall time NaN), so the
+# summary (12 significant digits, provenance.row_source = summary.json; its wall time from
+# <key>=<value>.run.log where that was committed beside it, else NaN), so the
 # study's table and fit cover every point run so far, though the gigabytes of runs are gone.
 # A point that has a summary.json already is left as it is. Run from the folder the sweeps' `out`
 # is relative to (the project root for configs/sweeps).
@@ -30,6 +31,9 @@ for sweep in "$sweeps"/*.ini; do
     fi
     mkdir -p "$(dirname "$to")"
     cp "$from" "$to"
+    # The point's run.log, where it was committed beside its summary, gives the table its wall time.
+    log="$points/$series/$key=$value.run.log"
+    [ -f "$log" ] && [ ! -e "$out/$key=$value/run.log" ] && cp "$log" "$out/$key=$value/run.log"
     echo "restored $series $key=$value -> $to"
     restored=$((restored + 1))
   done
