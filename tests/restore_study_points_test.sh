@@ -25,11 +25,11 @@ rm runs/sweep_height/hopper.height=40/summary.json
 for f in "$src"/docs/study/points/*/*.json; do
   series=$(basename "$(dirname "$f")") point=$(basename "$f" .json)
   status=$("$hf" sweep "$src/configs/sweeps/$series.ini" --status)
-  if [[ "$point" == *_* ]]; then
+  value=${point#*=}
+  if [[ "$value" == *_* ]]; then  # e.g. contact.kn=1e5_probe_z40: another analysis of a point
     [ ! -e "runs/sweep_$series/$point" ] || fail "$series $point is not a point of the sweep, yet was restored"
     continue
   fi
-  value=${point#*=}
   grep -Eq "= $value +finished" <<< "$status" || fail "$series $point not finished after the restore:"$'\n'"$status"
 done
 
