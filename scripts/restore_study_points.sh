@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Puts the study points of an earlier session back where `hopperflow sweep` and `hopperflow study`
-# look for them, from the summaries committed with the study (docs/study/points/<series>/<key>=<value>.json):
-# each becomes <the series' out>/<key>=<value>/summary.json. The sweep then counts the point as
+# look for them, from the summaries committed with the study
+# (docs/study/points/<series>/<key>=<value>.json): each becomes
+# <the series' out>/<key>=<value>/summary.json. The sweep then counts the point as
 # finished (--resume skips it, --status says finished) and its table takes the row from that
 # summary (12 significant digits, provenance.row_source = summary.json; its wall time from
 # <key>=<value>.run.log where that was committed beside it, else NaN), so the
@@ -14,13 +15,16 @@ points=${1:-docs/study/points}
 sweeps=${2:-configs/sweeps}
 [ -d "$points" ] || { echo "restore_study_points: no folder $points (POINTS)" >&2; exit 2; }
 [ -d "$sweeps" ] || { echo "restore_study_points: no folder $sweeps (SWEEPS)" >&2; exit 2; }
+# A key of the [sweep] section of file $1 (one line each, as configs/sweeps/README.md has them).
+read_key() {
+  awk -v want="$2" '/^\[/{in_sweep = ($0 == "[sweep]")}
+    in_sweep && $1 == want && $2 == "=" {sub(/^[^=]*=[ \t]*/, ""); print; exit}' "$1"
+}
 restored=0 kept=0
 for sweep in "$sweeps"/*.ini; do
   series=$(basename "$sweep" .ini)
   [ -d "$points/$series" ] || continue
-  # key, values and out of the [sweep] section (one line each, as configs/sweeps/README.md has them)
-  read_key() { awk -v want="$1" '/^\[/{in_sweep = ($0 == "[sweep]")} in_sweep && $1 == want && $2 == "=" {sub(/^[^=]*=[ \t]*/, ""); print; exit}' "$sweep"; }
-  key=$(read_key key) values=$(read_key values) out=$(read_key out)
+  key=$(read_key "$sweep" key) values=$(read_key "$sweep" values) out=$(read_key "$sweep" out)
   [ -n "$key" ] && [ -n "$values" ] && [ -n "$out" ] || { echo "restore_study_points: $sweep: no key, values or out in [sweep]" >&2; exit 2; }
   for value in $values; do
     from="$points/$series/$key=$value.json" to="$out/$key=$value/summary.json"
