@@ -4,7 +4,7 @@
 #include <map>
 #include <sstream>
 
-#include "io/content_checksum.hpp"
+#include "io/run_file_checksums.hpp"
 
 #include "in_situ_sampler.hpp"
 #include "sampling_settings.hpp"
@@ -81,12 +81,12 @@ EulerianSeries read_eulerian_record(const RunFile& run, const HopperGeometry& ho
         throw FileError(run.path() + ": " + g + ": series_fields names '" + name + "', not a field of the record");
     }
     for (std::size_t t = r0; t < r1; ++t) {
-      ContentChecksum sum;
-      sum.add(time[t]);
-      for (const auto& [row0, count] : fields) sum.add_as_doubles(row0 + t * count, count);
-      if (sum.value() != written[t])
+      std::vector<std::pair<const double*, std::size_t>> row;
+      for (const auto& [row0, count] : fields) row.push_back({row0 + t * count, count});
+      const std::uint64_t sum = series_row_checksum(time[t], row);
+      if (sum != written[t])
         throw FileError(run.path() + ": " + g + ": the row at t = " + std::to_string(time[t]) +
-                        " is damaged: its values sum to " + sum.hex() + ", not to the checksum they were written with");
+                        " is damaged: its values sum to " + checksum_hex(sum) + ", not to the checksum they were written with");
     }
   }
   EulerianSeries s;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
-#include "io/content_checksum.hpp"
+#include "io/run_file_checksums.hpp"
 
 namespace hf::analysis {
 namespace {
@@ -213,10 +213,9 @@ std::vector<T> read_all(hid_t loc, const std::string& name, hid_t memtype) {
     H5Id attr(H5Aopen(ds, "checksum", H5P_DEFAULT), H5Aclose, "attribute 'checksum' of '" + name + "'");
     std::uint64_t written = 0;
     check(H5Aread(attr, H5T_NATIVE_UINT64, &written), "reading the checksum of '" + name + "'");
-    ContentChecksum sum;
-    sum.add_as_doubles(out.data(), out.size());
-    if (sum.value() != written)
-      throw FileError(file_name(ds) + ": " + object_name(ds) + " is damaged: its values sum to " + sum.hex() +
+    const std::uint64_t sum = values_checksum(out.data(), out.size());
+    if (sum != written)
+      throw FileError(file_name(ds) + ": " + object_name(ds) + " is damaged: its values sum to " + checksum_hex(sum) +
                       ", not to the checksum they were written with");
   }
   return out;

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/log.hpp"
-#include "io/content_checksum.hpp"
+#include "io/run_file_checksums.hpp"
 
 namespace hf::analysis {
 
@@ -92,13 +92,10 @@ DischargeRecord RunFile::discharge() const {
   }
   // Each record's checksum: its time, grains passed and mass passed (docs/ANALYSIS.md).
   for (std::size_t i = 0; summed && i < n; ++i) {
-    ContentChecksum sum;
-    sum.add(r.time[i]);
-    sum.add(r.grains_passed[i]);
-    sum.add(r.mass_passed[i]);
-    if (sum.value() != written[i])
+    const std::uint64_t sum = discharge_record_checksum(r.time[i], r.grains_passed[i], r.mass_passed[i]);
+    if (sum != written[i])
       throw FileError(path_ + ": /discharge: the record at t = " + std::to_string(r.time[i]) +
-                      " is damaged: its values sum to " + sum.hex() + ", not to the checksum they were written with");
+                      " is damaged: its values sum to " + checksum_hex(sum) + ", not to the checksum they were written with");
   }
   return r;
 }

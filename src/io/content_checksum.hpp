@@ -12,6 +12,13 @@
 
 namespace hf {
 
+// A checksum as 16 hex digits, as messages show it.
+inline std::string checksum_hex(std::uint64_t value) {
+  std::ostringstream os;
+  os << std::hex << std::setw(16) << std::setfill('0') << value;
+  return os.str();
+}
+
 class ContentChecksum {
  public:
   void add_bytes(const void* data, std::size_t n) {
@@ -46,11 +53,7 @@ class ContentChecksum {
   void add_text(const std::string& s) { add_bytes(s.data(), s.size()); }
 
   std::uint64_t value() const { return h_; }
-  std::string hex() const {
-    std::ostringstream os;
-    os << std::hex << std::setw(16) << std::setfill('0') << h_;
-    return os.str();
-  }
+  std::string hex() const { return checksum_hex(h_); }
 
  private:
   void add_length(std::size_t n) { add(static_cast<std::uint64_t>(n)); }

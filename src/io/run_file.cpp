@@ -12,7 +12,7 @@
 
 #include "core/log.hpp"
 #include "io/config_attributes.hpp"
-#include "io/content_checksum.hpp"
+#include "io/run_file_checksums.hpp"
 #include "io/h5.hpp"
 #include "io/series_group.hpp"
 #include "io/xdmf.hpp"
@@ -127,11 +127,7 @@ void RunFileWriter::State::write_pending() {
   for (int k = 0; k < 3; ++k) write_rows(discharge[k], H5T_NATIVE_DOUBLE, n, pending[k].data(), kDischargeNames[k]);
   if (discharge_checksum.valid()) {
     std::vector<std::uint64_t> sums(n);
-    for (hsize_t r = 0; r < n; ++r) {
-      ContentChecksum sum;
-      for (int k = 0; k < 3; ++k) sum.add(pending[k][r]);
-      sums[r] = sum.value();
-    }
+    for (hsize_t r = 0; r < n; ++r) sums[r] = discharge_record_checksum(pending[0][r], pending[1][r], pending[2][r]);
     write_rows(discharge_checksum, H5T_NATIVE_UINT64, n, sums.data(), kDischargeChecksum);
   }
   for (auto& p : pending) p.clear();
@@ -190,9 +186,7 @@ RunFileWriter::RunFileWriter(const std::string& path, const Config& config, cons
                 H5Dclose);
       if (n && H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, diameter_by_id.data()) < 0)
         h5::fail(path, "writing /grains/diameter");
-      ContentChecksum sum;  // as a frame's datasets (docs/ANALYSIS.md "Checksums in run.h5")
-      sum.add_as_doubles(diameter_by_id.data(), n);
-      h5::write_u64_attr(ds, "checksum", sum.value(), path);
+      h5::write_u64_attr(ds, "checksum", values_checksum(diameter_by_id.data(), n), path);
     }
     {
       h5::Id g(h5::check(H5Gcreate2(s.file, "/discharge", H5P_DEFAULT, gcpl, H5P_DEFAULT), path, "creating /discharge"),
@@ -372,9 +366,7 @@ void RunFileWriter::append_frame(double time, const Particles& p, const std::vec
               H5Dclose);
     if (n && H5Dwrite(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
       h5::fail(path, "writing /frames/" + name + "/" + ds_name);
-    ContentChecksum sum;
-    sum.add_as_doubles(data, n * std::max<std::size_t>(cols, 1));
-    h5::write_u64_attr(ds, "checksum", sum.value(), path);
+    h5::write_u64_attr(ds, "checksum", values_checksum(data, n * std::max<std::size_t>(cols, 1)), path);
   };
   s.ids.resize(n);
   for (std::size_t r = 0; r < n; ++r) s.ids[r] = p.id[order[r]];

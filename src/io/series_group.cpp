@@ -4,7 +4,7 @@
 #include <limits>
 #include <sstream>
 
-#include "io/content_checksum.hpp"
+#include "io/run_file_checksums.hpp"
 #include "io/io_error.hpp"
 
 namespace hf {
@@ -166,16 +166,15 @@ void SeriesGroup::append(double time, const std::vector<const float*>& rows) {
     throw IoError(path_ + ": " + group_ + ": " + std::to_string(rows.size()) + " rows for " +
                   std::to_string(fields_.size()) + " fields");
   // Fields first, time last: a reader cuts to the length of time, so a row counts once complete.
-  ContentChecksum sum;
-  sum.add(time);
+  std::vector<std::pair<const float*, std::size_t>> summed;
   for (std::size_t k = 0; k < fields_.size(); ++k) {
     extend_and_write(fields_[k], shapes_[k], H5T_NATIVE_FLOAT, rows[k]);
     hsize_t count = 1;
     for (hsize_t d : shapes_[k]) count *= d;
-    sum.add_as_doubles(rows[k], count);
+    summed.push_back({rows[k], count});
   }
   if (checksum_.valid()) {
-    const std::uint64_t value = sum.value();
+    const std::uint64_t value = series_row_checksum(time, summed);
     extend_and_write(checksum_, {}, H5T_NATIVE_UINT64, &value);
   }
   extend_and_write(time_, {}, H5T_NATIVE_DOUBLE, &time);
