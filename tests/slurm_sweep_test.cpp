@@ -47,6 +47,9 @@ TEST(SlurmSweep, PointsRunAsArrayTasksTheTableJobAfterThemAndACancelledTaskResum
   // Cancelled in its discharge: run.h5 is there, and the checkpoint beside it is the discharge's.
   ASSERT_TRUE(wait_for_files({cancelled / "run.h5", cancelled / "run.checkpoint.h5"}, 90))
       << "task 0 wrote no discharge checkpoint in 90 s; squeue: " << command_output("squeue").out;
+  // Slurm's records hold whole seconds and task 0 lives about a second, so that tasks 0 and 1
+  // ran at once is seen here, while task 0 is still running (the marker below proves it was).
+  const std::string running = command_output("squeue -h -r -j " + first.array_job + " -t RUNNING -o %K").out;
   const CommandOutput cancel = command_output("scancel " + first.array_job + "_0");
   ASSERT_EQ(cancel.code, 0) << cancel.out;
   ASSERT_TRUE(wait_until_done(first.array_job + "," + first.table_job, 120)) << command_output("squeue").out;
@@ -62,7 +65,8 @@ TEST(SlurmSweep, PointsRunAsArrayTasksTheTableJobAfterThemAndACancelledTaskResum
   EXPECT_TRUE(has(table_log, "3 points: 1 interrupted, 2 finished")) << table_log;
 
   // Slurm's own record: the table job started after every task ended, and failed, as it must
-  // with a point not finished; two 1-CPU tasks ran at once on the 2-CPU node.
+  // with a point not finished. Two 1-CPU tasks ran at once on the 2-CPU node.
+  EXPECT_TRUE(has("\n" + running, "\n0\n") && has("\n" + running, "\n1\n")) << "running when task 0 was cancelled:\n" << running;
   const auto tasks = job_records(first.array_job);
   const auto table = job_records(first.table_job);
   ASSERT_EQ(tasks.size(), 3u) << command_output("scontrol show job " + first.array_job).out;
@@ -71,7 +75,7 @@ TEST(SlurmSweep, PointsRunAsArrayTasksTheTableJobAfterThemAndACancelledTaskResum
   EXPECT_EQ(t.at("JobState"), "FAILED");
   for (const auto& [id, f] : tasks) EXPECT_GE(t.at("StartTime"), f.at("EndTime")) << "task " << id;
   EXPECT_EQ(tasks.at("0").at("JobState"), "CANCELLED");
-  EXPECT_LT(tasks.at("1").at("StartTime"), tasks.at("0").at("EndTime")) << "tasks 0 and 1 did not run at once";
+  EXPECT_LE(tasks.at("1").at("StartTime"), tasks.at("0").at("EndTime")) << "tasks 0 and 1 did not run at once";
 
   // Each point ran as its array task: the ids in run.log, in run.h5 and in Slurm's record agree.
   for (std::size_t k = 0; k < values.size(); ++k) {
