@@ -17,6 +17,16 @@ inline void flip_a_bit_at(const std::string& path, haddr_t address, char mask = 
   io.put(static_cast<char>(value ^ mask));
 }
 
+// The same in the first place where the file's bytes hold `text`, at its `byte`th byte.
+inline void flip_a_bit_of_text(const std::string& path, const std::string& text, std::size_t byte) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = bytes.find(text);
+  ASSERT_NE(at, std::string::npos) << path << " does not hold '" << text << "'";
+  ASSERT_LT(byte, text.size());
+  flip_a_bit_at(path, at + byte);
+}
+
 inline void flip_a_bit_of_dataset(const std::string& path, const std::string& dataset, std::size_t byte = 3) {
   haddr_t at = HADDR_UNDEF;
   {

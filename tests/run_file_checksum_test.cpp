@@ -1,8 +1,9 @@
 // run.h5's raw data carries checksums (HDF5 checksums only metadata): every frame dataset the
 // checksum of its values (as /grains/diameter), every row of the in-situ record and every record
-// of the discharge its own. One bit flipped in a frame's positions or coordination, in the
-// diameters, in a row of either record or in a row's checksum is refused by `hopperflow analyze`
-// with a message naming the file and what is damaged; the sound file analyses as before.
+// of the discharge its own, and /config one of all its attributes. One bit flipped in a frame's
+// positions or coordination, in the diameters, in a row of either record or in a row's checksum,
+// or in a config value, is refused by `hopperflow analyze` with a message naming the file and
+// what is damaged; the sound file analyses as before, and so does one whose /config grew on resume.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
@@ -14,6 +15,8 @@
 #include "child_run.hpp"
 #include "flip_bit.hpp"
 #include "hdf5_util.hpp"
+#include "io/io_error.hpp"
+#include "io/run_file.hpp"
 #include "run_file.hpp"
 #include "temp_dir.hpp"
 #include "tiny_hopper.hpp"
@@ -116,6 +119,39 @@ TEST(RunFileChecksum, AFlippedBitInARecordOfTheDischargeOrInItsChecksumIsRefused
               std::string::npos)
         << dataset << ": " << message;
   }
+}
+
+TEST(RunFileChecksum, AFlippedBitInAConfigValueIsRefusedAndProvenanceAddedOnResumeKeepsConfigSound) {
+  TempDir dir("run_checksum_config");
+  const std::string run_h5 = run_tiny_hopper(dir, "config", "");
+  ASSERT_EQ(refusal(run_h5), "") << "the sound file";
+  EXPECT_EQ(analysis::RunFile(run_h5).config().count("checksum"), 0u) << "the checksum is not a config value";
+
+  // The grains' path, a value of sample.source and nowhere else in the file.
+  const std::string source = (dir.path / "grains.csv").string();
+  ASSERT_EQ(RunFileReader(run_h5).config().at("sample.source"), source);
+  std::string damaged;
+  const std::string message = refusal_of_a_copy(run_h5, [&](const std::string& copy) {
+    damaged = copy;
+    flip_a_bit_of_text(copy, source, source.size() - 3);
+    try {
+      RunFileReader(copy).config();
+      ADD_FAILURE() << "the simulator's reader took the damaged /config";
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(copy + ": /config is damaged: its attributes sum to "), std::string::npos)
+          << e.what();
+    }
+  });
+  EXPECT_NE(message.find(damaged + ": /config is damaged: its attributes sum to "), std::string::npos) << message;
+
+  // A resume appends its provenance to /config and seals it again.
+  {
+    RunFileWriter resumed = RunFileWriter::reopen_for_resume(run_h5, 0.4);
+    resumed.append_provenance("resume.from_time", "0.4");
+    resumed.close();
+  }
+  EXPECT_EQ(RunFileReader(run_h5).config().at("resume.from_time"), "0.4");
+  EXPECT_EQ(refusal(run_h5), "") << "the resumed file";
 }
 
 }  // namespace

@@ -199,6 +199,14 @@ std::string name_of(ssize_t (*get)(hid_t, char*, size_t), hid_t obj) {
 std::string file_name(hid_t obj) { return name_of(H5Fget_name, obj); }
 std::string object_name(hid_t obj) { return name_of(H5Iget_name, obj); }
 
+std::optional<std::uint64_t> read_checksum_attribute(hid_t obj) {
+  if (H5Aexists(obj, "checksum") <= 0) return std::nullopt;
+  H5Id attr(H5Aopen(obj, "checksum", H5P_DEFAULT), H5Aclose, "attribute 'checksum' of '" + object_name(obj) + "'");
+  std::uint64_t written = 0;
+  check(H5Aread(attr, H5T_NATIVE_UINT64, &written), "reading the checksum of '" + object_name(obj) + "'");
+  return written;
+}
+
 namespace {
 template <class T>
 std::vector<T> read_all(hid_t loc, const std::string& name, hid_t memtype) {
@@ -209,12 +217,9 @@ std::vector<T> read_all(hid_t loc, const std::string& name, hid_t memtype) {
   if (n > 0) check(H5Dread(ds, memtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "reading '" + name + "'");
   // A dataset written with the checksum of its values (run.h5's frames) is refused when they
   // changed on disk; HDF5 checksums metadata, not raw data.
-  if (H5Aexists(ds, "checksum") > 0) {
-    H5Id attr(H5Aopen(ds, "checksum", H5P_DEFAULT), H5Aclose, "attribute 'checksum' of '" + name + "'");
-    std::uint64_t written = 0;
-    check(H5Aread(attr, H5T_NATIVE_UINT64, &written), "reading the checksum of '" + name + "'");
+  if (const auto written = read_checksum_attribute(ds)) {
     const std::uint64_t sum = values_checksum(out.data(), out.size());
-    if (sum != written)
+    if (sum != *written)
       throw FileError(file_name(ds) + ": " + object_name(ds) + " is damaged: its values sum to " + checksum_hex(sum) +
                       ", not to the checksum they were written with");
   }

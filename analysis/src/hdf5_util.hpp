@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -56,6 +57,8 @@ std::vector<std::uint64_t> read_uint64(hid_t loc, const std::string& name);
 // The file an HDF5 object lives in and the object's path in it, for messages.
 std::string file_name(hid_t obj);
 std::string object_name(hid_t obj);
+// The u64 attribute `checksum` of an object (docs/ANALYSIS.md "Checksums in run.h5"), if it has one.
+std::optional<std::uint64_t> read_checksum_attribute(hid_t obj);
 
 // Writes a float64 (or float32 when `as_float` is set) dataset of the given shape, chunked and
 // compressed when it is large.

@@ -13,6 +13,12 @@ RunFile::RunFile(const std::string& path) : path_(path), file_(open_file_read(pa
   {
     H5Id cfg = open_group(file_, "/config");
     config_ = read_attributes_as_text(cfg);
+    // Files written before /config had a checksum are read unverified.
+    if (const auto written = read_checksum_attribute(cfg)) {
+      config_.erase("checksum");
+      const std::uint64_t sum = config_checksum(config_);
+      if (sum != *written) throw FileError(damaged_config_message(path, sum));
+    }
   }
   if (!link_exists(file_, "/grains/diameter")) throw FileError(path + ": missing dataset /grains/diameter");
   diameters_ = read_doubles(file_, "/grains/diameter");

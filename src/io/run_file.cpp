@@ -434,7 +434,9 @@ void RunFileWriter::append_provenance(const std::string& key, const std::string&
   s.require_open();
   h5::Id cfg = h5::open_group(s.file, "/config", s.path);
   const std::string before = H5Aexists(cfg, key.c_str()) > 0 ? h5::read_string_attr(cfg, key, s.path) : "";
-  h5::write_string_attr(cfg, key, before.empty() ? value : before + " " + value, s.path);
+  h5::write_string_attr(cfg, key, before.empty() ? value : before + " " + value, s.path, h5::Text::Fixed);
+  // A file written before /config had a checksum continues without one.
+  if (H5Aexists(cfg, "checksum") > 0) seal_config_attributes(cfg, s.path);
 }
 
 void RunFileWriter::flush() {
@@ -520,7 +522,13 @@ RunFileReader::Discharge RunFileReader::discharge() const {
 
 std::map<std::string, std::string> RunFileReader::config() const {
   h5::Id cfg = h5::open_group(file_, "/config", path_);
-  return h5::read_all_string_attrs(cfg, path_);
+  auto attributes = h5::read_all_string_attrs(cfg, path_);
+  // Files written before /config had a checksum are read unverified.
+  if (H5Aexists(cfg, "checksum") > 0) {
+    const std::uint64_t sum = config_checksum(attributes);
+    if (sum != h5::read_u64_attr(cfg, "checksum", path_)) throw IoError(damaged_config_message(path_, sum));
+  }
+  return attributes;
 }
 
 std::vector<double> RunFileReader::grain_diameters() const {

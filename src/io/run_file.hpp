@@ -2,7 +2,8 @@
 // run.h5, the output contract of DESIGN.md: the simulator writes it, the analysis reads only it.
 //
 //   /config              one string attribute per resolved config value (`section.key`), plus
-//                        `version`, `seed`, `threads` and caller-supplied provenance strings
+//                        `version`, `seed`, `threads` and caller-supplied provenance strings;
+//                        u64 `checksum` of them all (config_attributes.hpp)
 //   /grains/diameter     [N] float64 by grain id
 //   /discharge/{time,grains_passed,mass_passed}   1-D float64, one length, chunked, extendible
 //   /frames/NNNNNN       attribute `time` (float64); datasets, rows sorted by grain id:
@@ -123,7 +124,7 @@ class RunFileReader {
   std::vector<FrameInfo> frames() const;  // in index order
   Frame frame(std::size_t index) const;   // by index (the NNNNNN), IoError if absent
   Discharge discharge() const;
-  std::map<std::string, std::string> config() const;  // every string attribute of /config
+  std::map<std::string, std::string> config() const;  // every string attribute of /config, verified against its checksum
   std::vector<double> grain_diameters() const;        // /grains/diameter
 
  private:

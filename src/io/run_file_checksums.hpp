@@ -3,6 +3,8 @@
 // the writer (src/io) and the analysis that verifies it: a dataset's values, a row of a
 // time-series group such as /eulerian, a discharge record.
 #include <cstdint>
+#include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -26,6 +28,20 @@ std::uint64_t series_row_checksum(double time, const std::vector<std::pair<const
   sum.add(time);
   for (const auto& [row, count] : fields) sum.add_as_doubles(row, count);
   return sum.value();
+}
+
+// /config: every string attribute, (name, value) in name order; not the attribute `checksum`
+// that holds the sum.
+inline std::uint64_t config_checksum(const std::map<std::string, std::string>& attributes) {
+  ContentChecksum sum;
+  sum.add(attributes);
+  return sum.value();
+}
+
+// What readers of run.h5 say when /config does not match its checksum.
+inline std::string damaged_config_message(const std::string& path, std::uint64_t sum) {
+  return path + ": /config is damaged: its attributes sum to " + checksum_hex(sum) +
+         ", not to the checksum they were written with";
 }
 
 // A discharge record: its time, grains passed and mass passed.

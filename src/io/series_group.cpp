@@ -80,8 +80,9 @@ SeriesGroup SeriesGroup::create(hid_t file, const SeriesLayout& layout, const st
   h5::Id g = h5::create_group(file, layout.group, path);
   std::string names;
   for (const auto& [name, shape] : layout.fields) names += (names.empty() ? "" : ",") + name;
-  h5::write_string_attr(g, kFieldsAttr, names, path);
-  for (const auto& [k, v] : layout.attributes) h5::write_string_attr(g, k, v, path);
+  // Fixed-length, as /config (config_attributes.hpp): nothing of run.h5 in the global heap.
+  h5::write_string_attr(g, kFieldsAttr, names, path, h5::Text::Fixed);
+  for (const auto& [k, v] : layout.attributes) h5::write_string_attr(g, k, v, path, h5::Text::Fixed);
   for (const auto& [name, data] : layout.constants) {
     std::string leaf;
     h5::Id parent = parent_of(g, name, leaf, path);
