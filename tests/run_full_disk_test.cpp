@@ -2,12 +2,14 @@
 // ENOSPC past a byte budget, as on a full file system) stops with a message that says so, exits
 // non-zero and keeps a sound last checkpoint; once there is room, --resume ends in the same bits
 // as a run that never lacked space. The budgets put the failure in the run file's creation, in
-// its frames' flushes, and (counting the checkpoints' bytes alone) in the second checkpoint.
+// its frames' flushes, and (counting the checkpoints' bytes alone) in the second checkpoint, of
+// the discharge or, in a run that fills its hopper, of the fill.
 #include <gtest/gtest.h>
 
 #include "child_run.hpp"
 #include "command_output.hpp"
 #include "same_run_file.hpp"
+#include "small_sweep.hpp"
 #include "temp_dir.hpp"
 #include "tiny_hopper.hpp"
 
@@ -75,6 +77,39 @@ TEST(RunFullDisk, StopsSayingSoKeepsItsCheckpointAndResumesOnceThereIsRoomToTheS
     ASSERT_EQ(run_binary({"run", ini, "--out", out.string(), "--resume"}), 0);
     expect_same_run_file((whole / "run.h5").string(), (out / "run.h5").string());
   }
+}
+
+TEST(RunFullDisk, InTheFillsSecondCheckpointStopsKeepsTheFirstAndResumesToTheSameBits) {
+  TempDir dir("full_disk_fill");
+  write_small_sweep(dir.path);  // its base.ini: 300 grains filled into a cone, about 3.3 of fill time
+  const std::vector<std::string> run = {"run", (dir.path / "base.ini").string(), "--set",
+                                        "output.checkpoint_interval=0.5", "--set", "time.duration=0.6",
+                                        "--set", "output.window_end=0.6"};
+  auto with = [&run](std::vector<std::string> extra) {
+    extra.insert(extra.begin(), run.begin(), run.end());
+    return extra;
+  };
+  const fs::path whole = dir.path / "whole";
+  ASSERT_EQ(run_binary(with({"--out", whole.string()})), 0);
+  // The discharge's checkpoint holds the grains left in the hopper; the fill's first (at 0.5 of
+  // its 3.3) as many grains and fewer contacts, so 1.5 of the first is short of two fill
+  // checkpoints and more than one (checked below: the one kept is the fill's).
+  const auto room = static_cast<std::uintmax_t>(1.5 * static_cast<double>(fs::file_size(whole / "run.checkpoint.h5")));
+  const fs::path out = dir.path / "full";
+  fs::create_directories(out);
+  const CommandOutput full = run_on_a_full_disk(with({"--out", out.string()}), out, room, ".checkpoint.");
+  EXPECT_EQ(full.code, 2) << full.out;
+  EXPECT_NE(full.out.find("No space left on device"), std::string::npos) << full.out;
+  EXPECT_NE(full.out.find("the output's disk is full"), std::string::npos) << full.out;
+  const RunCheckpoint kept = read_sound_run_checkpoint((out / "run.checkpoint.h5").string());
+  EXPECT_EQ(kept.stage, "fill");
+  EXPECT_EQ(kept.step, 2500u) << "the first fill checkpoint (0.5 / fill.dt 2e-4) is not the one kept";
+  EXPECT_FALSE(fs::exists(out / "run.h5")) << "the discharge never started";
+  for (const auto& e : fs::directory_iterator(out))
+    EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << "left behind: " << e.path();
+
+  ASSERT_EQ(run_binary(with({"--out", out.string(), "--resume"})), 0);
+  expect_same_run_file((whole / "run.h5").string(), (out / "run.h5").string());
 }
 
 }  // namespace
