@@ -1,8 +1,8 @@
 // run.h5's raw data carries checksums (HDF5 checksums only metadata): every frame dataset the
 // checksum of its values (as /grains/diameter), every row of the in-situ record and every record
-// of the discharge its own, and /config one of all its attributes. One bit flipped in a frame's
-// positions or coordination, in the diameters, in a row of either record or in a row's checksum,
-// or in a config value, is refused by `hopperflow analyze` with a message naming the file and
+// of the discharge its own, and /config and /eulerian one of all their attributes. One bit
+// flipped in a frame's positions or coordination, in the diameters, in a row of either record or
+// in a row's checksum, or in a config value or the record's field list, is refused by `hopperflow analyze` with a message naming the file and
 // what is damaged; the sound file analyses as before, and so does one whose /config grew on resume.
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -89,7 +89,7 @@ TEST(RunFileChecksum, AFlippedBitInAFrameOrInTheDiametersIsRefusedNamingTheFileA
   }
 }
 
-TEST(RunFileChecksum, AFlippedBitInARowOfTheInSituRecordOrInItsChecksumIsRefused) {
+TEST(RunFileChecksum, AFlippedBitInARowOfTheInSituRecordItsChecksumOrItsAttributesIsRefused) {
   TempDir dir("run_checksum_eulerian");
   const std::string run_h5 = run_tiny_hopper(dir, "eulerian", "eulerian = on\n");
   ASSERT_EQ(refusal(run_h5), "") << "the sound file";
@@ -103,6 +103,19 @@ TEST(RunFileChecksum, AFlippedBitInARowOfTheInSituRecordOrInItsChecksumIsRefused
               std::string::npos)
         << dataset << ": " << message;
   }
+  // Its attributes (the field list, the sampling settings) have a checksum as /config has.
+  std::string fields;
+  {
+    const analysis::H5Id f = analysis::open_file_read(run_h5);
+    fields = analysis::read_attributes_as_text(analysis::open_group(f, "/eulerian")).at("series_fields");
+  }
+  ASSERT_NE(fields.find(','), std::string::npos) << fields;  // joined by commas: no link name holds it
+  std::string damaged;
+  const std::string message = refusal_of_a_copy(run_h5, [&](const std::string& copy) {
+    damaged = copy;
+    flip_a_bit_of_text(copy, fields, fields.size() / 2);
+  });
+  EXPECT_NE(message.find(damaged + ": /eulerian is damaged: its attributes sum to "), std::string::npos) << message;
 }
 
 TEST(RunFileChecksum, AFlippedBitInARecordOfTheDischargeOrInItsChecksumIsRefused) {

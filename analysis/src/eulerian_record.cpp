@@ -29,7 +29,13 @@ EulerianSeries read_eulerian_record(const RunFile& run, const HopperGeometry& ho
                                     const AnalysisSettings& settings) {
   const std::string g = kEulerianGroup;
   H5Id group = open_group(run.handle(), g);
-  const auto recorded = read_attributes_as_text(group);
+  auto recorded = read_attributes_as_text(group);
+  // Records written before their attributes had a checksum are read unverified.
+  if (const auto written = read_checksum_attribute(group)) {
+    recorded.erase("checksum");
+    const std::uint64_t sum = attributes_checksum(recorded);
+    if (sum != *written) throw FileError(damaged_attributes_message(run.path(), g, sum));
+  }
   for (const auto& [key, wanted] : sampling_settings_record(settings)) {
     auto it = recorded.find(key);
     if (it == recorded.end()) throw FileError(run.path() + ": " + g + " lacks the attribute '" + key + "'");

@@ -16,8 +16,8 @@ RunFile::RunFile(const std::string& path) : path_(path), file_(open_file_read(pa
     // Files written before /config had a checksum are read unverified.
     if (const auto written = read_checksum_attribute(cfg)) {
       config_.erase("checksum");
-      const std::uint64_t sum = config_checksum(config_);
-      if (sum != *written) throw FileError(damaged_config_message(path, sum));
+      const std::uint64_t sum = attributes_checksum(config_);
+      if (sum != *written) throw FileError(damaged_attributes_message(path, "/config", sum));
     }
   }
   if (!link_exists(file_, "/grains/diameter")) throw FileError(path + ": missing dataset /grains/diameter");

@@ -18,11 +18,11 @@ void write_config_attributes(hid_t group, const Config& config, const std::map<s
   h5::write_string_attr(group, "version", version(), path, fixed);
   h5::write_string_attr(group, "seed", config.str("sample.seed"), path, fixed);
   h5::write_string_attr(group, "threads", config.str("run.threads"), path, fixed);
-  seal_config_attributes(group, path);
+  seal_string_attributes(group, path);
 }
 
-void seal_config_attributes(hid_t group, const std::string& path) {
-  h5::write_u64_attr(group, "checksum", config_checksum(h5::read_all_string_attrs(group, path)), path);
+void seal_string_attributes(hid_t group, const std::string& path) {
+  h5::write_u64_attr(group, "checksum", attributes_checksum(h5::read_all_string_attrs(group, path)), path);
 }
 
 }  // namespace hf

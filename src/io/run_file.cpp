@@ -436,7 +436,7 @@ void RunFileWriter::append_provenance(const std::string& key, const std::string&
   const std::string before = H5Aexists(cfg, key.c_str()) > 0 ? h5::read_string_attr(cfg, key, s.path) : "";
   h5::write_string_attr(cfg, key, before.empty() ? value : before + " " + value, s.path, h5::Text::Fixed);
   // A file written before /config had a checksum continues without one.
-  if (H5Aexists(cfg, "checksum") > 0) seal_config_attributes(cfg, s.path);
+  if (H5Aexists(cfg, "checksum") > 0) seal_string_attributes(cfg, s.path);
 }
 
 void RunFileWriter::flush() {
@@ -525,8 +525,8 @@ std::map<std::string, std::string> RunFileReader::config() const {
   auto attributes = h5::read_all_string_attrs(cfg, path_);
   // Files written before /config had a checksum are read unverified.
   if (H5Aexists(cfg, "checksum") > 0) {
-    const std::uint64_t sum = config_checksum(attributes);
-    if (sum != h5::read_u64_attr(cfg, "checksum", path_)) throw IoError(damaged_config_message(path_, sum));
+    const std::uint64_t sum = attributes_checksum(attributes);
+    if (sum != h5::read_u64_attr(cfg, "checksum", path_)) throw IoError(damaged_attributes_message(path_, "/config", sum));
   }
   return attributes;
 }

@@ -30,17 +30,17 @@ std::uint64_t series_row_checksum(double time, const std::vector<std::pair<const
   return sum.value();
 }
 
-// /config: every string attribute, (name, value) in name order; not the attribute `checksum`
-// that holds the sum.
-inline std::uint64_t config_checksum(const std::map<std::string, std::string>& attributes) {
+// The string attributes of a group (/config, /eulerian), (name, value) in name order; not the
+// attribute `checksum` that holds the sum.
+inline std::uint64_t attributes_checksum(const std::map<std::string, std::string>& attributes) {
   ContentChecksum sum;
   sum.add(attributes);
   return sum.value();
 }
 
-// What readers of run.h5 say when /config does not match its checksum.
-inline std::string damaged_config_message(const std::string& path, std::uint64_t sum) {
-  return path + ": /config is damaged: its attributes sum to " + checksum_hex(sum) +
+// What readers of run.h5 say when a group's attributes do not match their checksum.
+inline std::string damaged_attributes_message(const std::string& path, const std::string& group, std::uint64_t sum) {
+  return path + ": " + group + " is damaged: its attributes sum to " + checksum_hex(sum) +
          ", not to the checksum they were written with";
 }
 

@@ -4,6 +4,7 @@
 #include <limits>
 #include <sstream>
 
+#include "io/config_attributes.hpp"
 #include "io/run_file_checksums.hpp"
 #include "io/io_error.hpp"
 
@@ -83,6 +84,7 @@ SeriesGroup SeriesGroup::create(hid_t file, const SeriesLayout& layout, const st
   // Fixed-length, as /config (config_attributes.hpp): nothing of run.h5 in the global heap.
   h5::write_string_attr(g, kFieldsAttr, names, path, h5::Text::Fixed);
   for (const auto& [k, v] : layout.attributes) h5::write_string_attr(g, k, v, path, h5::Text::Fixed);
+  seal_string_attributes(g, path);
   for (const auto& [name, data] : layout.constants) {
     std::string leaf;
     h5::Id parent = parent_of(g, name, leaf, path);
