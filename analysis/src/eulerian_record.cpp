@@ -29,13 +29,7 @@ EulerianSeries read_eulerian_record(const RunFile& run, const HopperGeometry& ho
                                     const AnalysisSettings& settings) {
   const std::string g = kEulerianGroup;
   H5Id group = open_group(run.handle(), g);
-  auto recorded = read_attributes_as_text(group);
-  // Records written before their attributes had a checksum are read unverified.
-  if (const auto written = read_checksum_attribute(group)) {
-    recorded.erase("checksum");
-    const std::uint64_t sum = attributes_checksum(recorded);
-    if (sum != *written) throw FileError(damaged_attributes_message(run.path(), g, sum));
-  }
+  const auto recorded = read_verified_attributes(group, run.path() + ": " + g);
   for (const auto& [key, wanted] : sampling_settings_record(settings)) {
     auto it = recorded.find(key);
     if (it == recorded.end()) throw FileError(run.path() + ": " + g + " lacks the attribute '" + key + "'");
@@ -86,13 +80,13 @@ EulerianSeries read_eulerian_record(const RunFile& run, const HopperGeometry& ho
       if (fields.size() == before)
         throw FileError(run.path() + ": " + g + ": series_fields names '" + name + "', not a field of the record");
     }
+    std::vector<std::pair<const double*, std::size_t>> row;
     for (std::size_t t = r0; t < r1; ++t) {
-      std::vector<std::pair<const double*, std::size_t>> row;
+      row.clear();
       for (const auto& [row0, count] : fields) row.push_back({row0 + t * count, count});
       const std::uint64_t sum = series_row_checksum(time[t], row);
       if (sum != written[t])
-        throw FileError(run.path() + ": " + g + ": the row at t = " + std::to_string(time[t]) +
-                        " is damaged: its values sum to " + checksum_hex(sum) + ", not to the checksum they were written with");
+        throw FileError(damaged_message(run.path() + ": " + g + ": the row at t = " + std::to_string(time[t]), "values", sum));
     }
   }
   EulerianSeries s;

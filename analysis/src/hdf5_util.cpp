@@ -1,6 +1,7 @@
 #include "hdf5_util.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <sstream>
 
 #include "io/run_file_checksums.hpp"
@@ -199,12 +200,26 @@ std::string name_of(ssize_t (*get)(hid_t, char*, size_t), hid_t obj) {
 std::string file_name(hid_t obj) { return name_of(H5Fget_name, obj); }
 std::string object_name(hid_t obj) { return name_of(H5Iget_name, obj); }
 
+namespace {
+// The u64 attribute `checksum` of an object (docs/ANALYSIS.md "Checksums in run.h5"), if it has one.
 std::optional<std::uint64_t> read_checksum_attribute(hid_t obj) {
   if (H5Aexists(obj, "checksum") <= 0) return std::nullopt;
   H5Id attr(H5Aopen(obj, "checksum", H5P_DEFAULT), H5Aclose, "attribute 'checksum' of '" + object_name(obj) + "'");
   std::uint64_t written = 0;
   check(H5Aread(attr, H5T_NATIVE_UINT64, &written), "reading the checksum of '" + object_name(obj) + "'");
   return written;
+}
+}  // namespace
+
+std::map<std::string, std::string> read_verified_attributes(hid_t obj, const std::string& what) {
+  auto attributes = read_attributes_as_text(obj);
+  // Groups written before their attributes had a checksum are read unverified.
+  if (const auto written = read_checksum_attribute(obj)) {
+    attributes.erase("checksum");
+    const std::uint64_t sum = attributes_checksum(attributes);
+    if (sum != *written) throw FileError(damaged_message(what, "attributes", sum));
+  }
+  return attributes;
 }
 
 namespace {
@@ -220,8 +235,7 @@ std::vector<T> read_all(hid_t loc, const std::string& name, hid_t memtype) {
   if (const auto written = read_checksum_attribute(ds)) {
     const std::uint64_t sum = values_checksum(out.data(), out.size());
     if (sum != *written)
-      throw FileError(file_name(ds) + ": " + object_name(ds) + " is damaged: its values sum to " + checksum_hex(sum) +
-                      ", not to the checksum they were written with");
+      throw FileError(damaged_message(file_name(ds) + ": " + object_name(ds), "values", sum));
   }
   return out;
 }

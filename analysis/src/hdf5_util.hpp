@@ -3,7 +3,6 @@
 
 #include <cstdint>
 #include <map>
-#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -57,8 +56,9 @@ std::vector<std::uint64_t> read_uint64(hid_t loc, const std::string& name);
 // The file an HDF5 object lives in and the object's path in it, for messages.
 std::string file_name(hid_t obj);
 std::string object_name(hid_t obj);
-// The u64 attribute `checksum` of an object (docs/ANALYSIS.md "Checksums in run.h5"), if it has one.
-std::optional<std::uint64_t> read_checksum_attribute(hid_t obj);
+// read_attributes_as_text of a group sealed with a `checksum` of its string attributes (/config,
+// /eulerian), verified and without `checksum`: FileError "<what> is damaged: ..." on a mismatch.
+std::map<std::string, std::string> read_verified_attributes(hid_t obj, const std::string& what);
 
 // Writes a float64 (or float32 when `as_float` is set) dataset of the given shape, chunked and
 // compressed when it is large.

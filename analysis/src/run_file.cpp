@@ -12,13 +12,7 @@ RunFile::RunFile(const std::string& path) : path_(path), file_(open_file_read(pa
   if (!link_exists(file_, "/config")) throw FileError(path + ": missing group /config");
   {
     H5Id cfg = open_group(file_, "/config");
-    config_ = read_attributes_as_text(cfg);
-    // Files written before /config had a checksum are read unverified.
-    if (const auto written = read_checksum_attribute(cfg)) {
-      config_.erase("checksum");
-      const std::uint64_t sum = attributes_checksum(config_);
-      if (sum != *written) throw FileError(damaged_attributes_message(path, "/config", sum));
-    }
+    config_ = read_verified_attributes(cfg, path + ": /config");
   }
   if (!link_exists(file_, "/grains/diameter")) throw FileError(path + ": missing dataset /grains/diameter");
   diameters_ = read_doubles(file_, "/grains/diameter");
@@ -100,8 +94,7 @@ DischargeRecord RunFile::discharge() const {
   for (std::size_t i = 0; summed && i < n; ++i) {
     const std::uint64_t sum = discharge_record_checksum(r.time[i], r.grains_passed[i], r.mass_passed[i]);
     if (sum != written[i])
-      throw FileError(path_ + ": /discharge: the record at t = " + std::to_string(r.time[i]) +
-                      " is damaged: its values sum to " + checksum_hex(sum) + ", not to the checksum they were written with");
+      throw FileError(damaged_message(path_ + ": /discharge: the record at t = " + std::to_string(r.time[i]), "values", sum));
   }
   return r;
 }

@@ -526,7 +526,7 @@ std::map<std::string, std::string> RunFileReader::config() const {
   // Files written before /config had a checksum are read unverified.
   if (H5Aexists(cfg, "checksum") > 0) {
     const std::uint64_t sum = attributes_checksum(attributes);
-    if (sum != h5::read_u64_attr(cfg, "checksum", path_)) throw IoError(damaged_attributes_message(path_, "/config", sum));
+    if (sum != h5::read_u64_attr(cfg, "checksum", path_)) throw IoError(damaged_message(path_ + ": /config", "attributes", sum));
   }
   return attributes;
 }

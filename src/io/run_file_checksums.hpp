@@ -38,10 +38,10 @@ inline std::uint64_t attributes_checksum(const std::map<std::string, std::string
   return sum.value();
 }
 
-// What readers of run.h5 say when a group's attributes do not match their checksum.
-inline std::string damaged_attributes_message(const std::string& path, const std::string& group, std::uint64_t sum) {
-  return path + ": " + group + " is damaged: its attributes sum to " + checksum_hex(sum) +
-         ", not to the checksum they were written with";
+// What readers of run.h5 say when `what` (file and object, e.g. "run.h5: /config") does not match
+// its checksum; `parts` is what was summed ("values", "attributes").
+inline std::string damaged_message(const std::string& what, const std::string& parts, std::uint64_t sum) {
+  return what + " is damaged: its " + parts + " sum to " + checksum_hex(sum) + ", not to the checksum they were written with";
 }
 
 // A discharge record: its time, grains passed and mass passed.
