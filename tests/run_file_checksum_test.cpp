@@ -1,14 +1,20 @@
 // run.h5's raw data carries checksums (HDF5 checksums only metadata): every frame dataset the
 // checksum of its values (as /grains/diameter), every row of the in-situ record and every record
-// of the discharge its own, and /config and /eulerian one of all their attributes. One bit
-// flipped in a frame's positions or coordination, in the diameters, in a row of either record or
-// in a row's checksum, or in a config value or the record's field list, is refused by `hopperflow analyze` with a message naming the file and
-// what is damaged; the sound file analyses as before, and so does one whose /config grew on resume.
+// of the discharge its own. One bit flipped in a frame's positions or coordination, in the
+// diameters, in a row of either record or in a row's checksum is refused by `hopperflow analyze`
+// with a message naming the file and what is damaged; the sound file analyses as before.
+// Attributes live in object headers, which HDF5 checksums in today's files (format 1.8): a bit
+// flipped in a config value or the record's field list is refused by HDF5's check. Files of
+// session 10's format (version-1 headers, no HDF5 checksum; the fuzz seeds of that format) carry
+// one checksum of all the attributes of /config and of /eulerian, verified by this code.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <filesystem>
 #include <fstream>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "analysis_settings.hpp"
 #include "analyzer.hpp"
@@ -23,6 +29,13 @@
 
 namespace hf {
 namespace {
+
+// Session 10's format: version-1 object headers and this code's checksum of the attributes.
+std::string version_1_headers(const std::string& seed) {
+  return (std::filesystem::path(HOPPERFLOW_TEST_DATA).parent_path().parent_path() / "fuzz/corpus/run_file_version_1_headers" / seed)
+      .string();
+}
+constexpr const char* kHeaderChecksumFailed = "is damaged: HDF5 cannot open it (unable to open group (incorrect metadata checksum";
 
 analysis::AnalysisSettings tiny_hopper_settings() {
   analysis::AnalysisSettings s;
@@ -103,7 +116,9 @@ TEST(RunFileChecksum, AFlippedBitInARowOfTheInSituRecordItsChecksumOrItsAttribut
               std::string::npos)
         << dataset << ": " << message;
   }
-  // Its attributes (the field list, the sampling settings) have a checksum as /config has.
+  // Its attributes (the field list, the sampling settings), in its header: HDF5's checksum. (The
+  // checksum of them all that session 10's files carry is verified by the same code as /config's,
+  // tested below on a file of that format.)
   std::string fields;
   {
     const analysis::H5Id f = analysis::open_file_read(run_h5);
@@ -115,7 +130,10 @@ TEST(RunFileChecksum, AFlippedBitInARowOfTheInSituRecordItsChecksumOrItsAttribut
     damaged = copy;
     flip_a_bit_of_text(copy, fields, fields.size() / 2);
   });
-  EXPECT_NE(message.find(damaged + ": /eulerian is damaged: its attributes sum to "), std::string::npos) << message;
+  EXPECT_NE(message.find(damaged + ": HDF5 cannot look up /eulerian/time (unable to get link info (incorrect metadata "
+                                   "checksum after all read attempts)): the file is damaged"),
+            std::string::npos)
+      << message;
 }
 
 TEST(RunFileChecksum, AFlippedBitInARecordOfTheDischargeOrInItsChecksumIsRefused) {
@@ -143,19 +161,28 @@ TEST(RunFileChecksum, AFlippedBitInAConfigValueIsRefusedAndProvenanceAddedOnResu
   // The grains' path, a value of sample.source and nowhere else in the file.
   const std::string source = (dir.path / "grains.csv").string();
   ASSERT_EQ(RunFileReader(run_h5).config().at("sample.source"), source);
-  std::string damaged;
-  const std::string message = refusal_of_a_copy(run_h5, [&](const std::string& copy) {
-    damaged = copy;
-    flip_a_bit_of_text(copy, source, source.size() - 3);
-    try {
-      RunFileReader(copy).config();
-      ADD_FAILURE() << "the simulator's reader took the damaged /config";
-    } catch (const IoError& e) {
-      EXPECT_NE(std::string(e.what()).find(copy + ": /config is damaged: its attributes sum to "), std::string::npos)
-          << e.what();
-    }
-  });
-  EXPECT_NE(message.find(damaged + ": /config is damaged: its attributes sum to "), std::string::npos) << message;
+  // Refused by HDF5 (the checksum of /config's header), or in a file of session 10's format (the
+  // value "c4224fa-dirty" of its `version`) by this code's checksum of the attributes.
+  const std::vector<std::tuple<std::string, std::string, std::string, std::string>> cases = {
+      {run_h5, source, "opening group /config: unable to open group (incorrect metadata checksum",
+       std::string("/config ") + kHeaderChecksumFailed},
+      {version_1_headers("tiny_run_frames_sealed_config.h5"), "c4224fa-dirty",
+       "/config is damaged: its attributes sum to ", "/config is damaged: its attributes sum to "}};
+  for (const auto& [file, text, simulator_says, analysis_says] : cases) {
+    std::string damaged;
+    const std::string message = refusal_of_a_copy(file, [&, &text = text, &simulator_says = simulator_says](
+                                                             const std::string& copy) {
+      damaged = copy;
+      flip_a_bit_of_text(copy, text, text.size() - 3);
+      try {
+        RunFileReader(copy).config();
+        ADD_FAILURE() << "the simulator's reader took the damaged /config of " << file;
+      } catch (const IoError& e) {
+        EXPECT_NE(std::string(e.what()).find(copy + ": " + simulator_says), std::string::npos) << e.what();
+      }
+    });
+    EXPECT_NE(message.find(damaged + ": " + analysis_says), std::string::npos) << message;
+  }
 
   // A resume appends its provenance to /config and seals it again.
   {

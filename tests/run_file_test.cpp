@@ -9,8 +9,11 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
+#include <map>
 
 #include "core/config.hpp"
 #include "core/version.hpp"
@@ -158,6 +161,39 @@ TEST(RunFile, LayoutDtypesAndValuesFollowTheContract) {
   EXPECT_EQ(dis.grains_passed, (std::vector<double>{0, 1}));
   EXPECT_EQ(dis.mass_passed, (std::vector<double>{0, 0.5}));
   EXPECT_THROW(r.frame(2), hf::IoError);
+}
+
+// HDF5 checksums what it keeps of the file's structure only at format 1.8: every object header
+// is of version 2, and /config's attributes are in it, not in dense storage (a fractal heap).
+// The one exception is /frames, a symbol-table group (version-1 header), which is how a killed
+// run's frames stay safe (run_file.hpp).
+TEST(RunFile, EveryObjectButTheFrameIndexHasAChecksummedHeaderHoldingItsAttributes) {
+  TempDir tmp;
+  const std::string path = tmp.file("run.h5");
+  auto p = make_grains(5);
+  {
+    hf::RunFileWriter w(path, hf::Config(), p);
+    w.append_discharge(0, 0, 0);
+    for (int k = 0; k < 2; ++k) w.append_frame(0.1 * k, p, coordination_of(p));
+  }
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  std::map<std::string, H5O_info_t> objects;
+  auto collect = [](hid_t, const char* name, const H5O_info_t* info, void* out) -> herr_t {
+    (*static_cast<std::map<std::string, H5O_info_t>*>(out))[name] = *info;
+    return 0;
+  };
+  ASSERT_GE(H5Ovisit2(f, H5_INDEX_NAME, H5_ITER_INC, collect, &objects, H5O_INFO_ALL), 0);
+  H5G_info_t frames{};
+  ASSERT_GE(H5Gget_info_by_name(f, "/frames", &frames, H5P_DEFAULT), 0);
+  H5Fclose(f);
+  EXPECT_EQ(frames.storage_type, H5G_STORAGE_TYPE_SYMBOL_TABLE);
+  EXPECT_EQ(objects.size(), 1u + 4 + 4 + 1 + 2 * 7);  // root, 4 groups, /discharge/*, /grains/*, 2 frames
+  for (const auto& [name, info] : objects) {
+    EXPECT_EQ(info.hdr.version, name == "frames" ? 1u : 2u) << name;
+    EXPECT_EQ(info.meta_size.attr.heap_size, 0u) << name << ": attributes in dense storage";
+  }
+  EXPECT_GT(objects.at("config").num_attrs, 40u);  // every config key
 }
 
 TEST(RunFile, Float64FramesAreBitExact) {
@@ -334,58 +370,76 @@ TEST(RunFile, ResumeDropsFramesAndDischargeAfterTheCheckpointAndContinuesNumberi
   EXPECT_THROW(hf::RunFileWriter::reopen_for_resume(tmp.file("missing.h5"), 1.0), hf::IoError);
 }
 
-// The state a kill inside append_frame's second flush can leave (seen on CI): the newest
-// frame's link on disk, its group's link count still 0. Resuming before that frame must delete
-// it; resuming after it must keep it, and a later resume before it must still delete it.
-TEST(RunFile, ResumeDeletesOrKeepsAFrameWhoseLinkCountAKillTore) {
+// A child lowers a frame's link count, flushes it and dies without closing (closed, HDF5 would
+// delete the group no link counts any more); returns the count then on disk.
+unsigned tear_link_count(const std::string& path, const char* frame) {
+  const pid_t child = fork();
+  if (child == 0) {
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t g = f < 0 ? -1 : H5Gopen2(f, frame, H5P_DEFAULT);
+    _exit(g >= 0 && H5Odecr_refcount(g) >= 0 && H5Fflush(f, H5F_SCOPE_GLOBAL) >= 0 ? 0 : 1);
+  }
+  int status = 0;
+  EXPECT_EQ(waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_GE(f, 0);
+  H5O_info_t info{};
+  EXPECT_GE(H5Oget_info_by_name2(f, frame, &info, H5O_INFO_BASIC, H5P_DEFAULT), 0);
+  H5Fclose(f);
+  return info.rc;
+}
+
+std::vector<double> frame_times(const std::string& path) {
+  std::vector<double> t;
+  for (const auto& f : hf::RunFileReader(path).frames()) t.push_back(f.time);
+  return t;
+}
+
+// The state a kill inside append_frame's second flush left on CI, in a file of the format before
+// session 11 (object headers of version 1, which store the count): the newest frame's link on
+// disk, its group's link count still 0. Resuming before that frame must delete it; resuming
+// after it must keep it, and a later resume before it must still delete it. The file is a fuzz
+// seed of that format (fuzz/corpus/README.md), frames at t = 0, 0.01, 0.02.
+TEST(RunFile, ResumeDeletesOrKeepsAFrameWhoseLinkCountAKillToreInAFileOfVersion1Headers) {
+  TempDir tmp;
+  const std::string path = tmp.file("run.h5");
+  const fs::path old_format =
+      fs::path(HOPPERFLOW_TEST_DATA).parent_path().parent_path() / "fuzz/corpus/run_file_version_1_headers/tiny_run_frames_sealed_config.h5";
+  auto restore = [&] {
+    fs::remove(path);
+    fs::remove(tmp.file("run.xdmf"));
+    fs::copy_file(old_format, path);
+  };
+  restore();
+  ASSERT_EQ(tear_link_count(path, "/frames/000002"), 0u);
+  hf::RunFileWriter::reopen_for_resume(path, 0.015).close();
+  EXPECT_EQ(frame_times(path), (std::vector<double>{0.0, 0.01}));
+
+  restore();
+  ASSERT_EQ(tear_link_count(path, "/frames/000002"), 0u);
+  hf::RunFileWriter::reopen_for_resume(path, 0.025).close();
+  EXPECT_EQ(frame_times(path), (std::vector<double>{0.0, 0.01, 0.02}));
+  hf::RunFileWriter::reopen_for_resume(path, 0.005).close();
+  EXPECT_EQ(frame_times(path), (std::vector<double>{0.0}));
+}
+
+// Today's frame groups have version-2 headers, which store a count only above 1: the torn state
+// above cannot be written, and a frame whose count a kill lowered reads as linked once.
+TEST(RunFile, AFrameGroupsLinkCountCannotBeTornToZeroOnDisk) {
   TempDir tmp;
   const std::string path = tmp.file("run.h5");
   auto p = make_grains(4);
-  auto write_frames = [&] {
+  {
     hf::RunFileWriter w(path, hf::Config(), p);
     for (int k = 0; k < 3; ++k) {
       set_state(p, k);
       w.append_frame(0.1 * k, p, coordination_of(p));
     }
-  };
-  // A child lowers the count, flushes it and dies without closing: closed, HDF5 would delete
-  // the group that no link counts any more.
-  auto tear_link_count = [&](const char* frame) {
-    const pid_t child = fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
-      const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-      const hid_t g = f < 0 ? -1 : H5Gopen2(f, frame, H5P_DEFAULT);
-      _exit(g >= 0 && H5Odecr_refcount(g) >= 0 && H5Fflush(f, H5F_SCOPE_GLOBAL) >= 0 ? 0 : 1);
-    }
-    int status = 0;
-    ASSERT_EQ(waitpid(child, &status, 0), child);
-    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
-    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    ASSERT_GE(f, 0);
-    H5O_info_t info;
-    ASSERT_GE(H5Oget_info_by_name2(f, frame, &info, H5O_INFO_BASIC, H5P_DEFAULT), 0);
-    EXPECT_EQ(info.rc, 0u);
-    H5Fclose(f);
-  };
-  auto frame_times = [&] {
-    std::vector<double> t;
-    for (const auto& f : hf::RunFileReader(path).frames()) t.push_back(f.time);
-    return t;
-  };
-  write_frames();
-  tear_link_count("/frames/000002");
+  }
+  EXPECT_EQ(tear_link_count(path, "/frames/000002"), 1u);
   hf::RunFileWriter::reopen_for_resume(path, 0.15).close();
-  EXPECT_EQ(frame_times(), (std::vector<double>{0.0, 0.1}));
-
-  std::filesystem::remove(path);
-  std::filesystem::remove(tmp.file("run.xdmf"));
-  write_frames();
-  tear_link_count("/frames/000002");
-  hf::RunFileWriter::reopen_for_resume(path, 0.25).close();
-  EXPECT_EQ(frame_times(), (std::vector<double>{0.0, 0.1, 0.2}));
-  hf::RunFileWriter::reopen_for_resume(path, 0.05).close();
-  EXPECT_EQ(frame_times(), (std::vector<double>{0.0}));
+  EXPECT_EQ(frame_times(path), (std::vector<double>{0.0, 0.1}));
 }
 
 // A child writes frames and discharge records as fast as it can and is SIGKILLed at scattered
@@ -396,8 +450,15 @@ TEST(RunFile, SurvivesKillMinusNineAtAnyPoint) {
   TempDir tmp;
   constexpr std::size_t kGrains = 300;
   // (frames to wait for, extra microseconds before the kill); 0 frames = kill during creation.
-  const std::vector<std::pair<int, int>> trials = {{0, 0}, {0, 300}, {1, 0},   {2, 150}, {3, 700},
-                                                   {4, 50}, {5, 1200}, {6, 0}, {8, 400}, {10, 90}};
+  std::vector<std::pair<int, int>> trials = {{0, 0}, {0, 300}, {1, 0},   {2, 150}, {3, 700},
+                                             {4, 50}, {5, 1200}, {6, 0}, {8, 400}, {10, 90}};
+  // A measurement, not the suite's: HOPPERFLOW_KILL_TRIALS=N adds N kills drawn from seed 1
+  // (docs/RELIABILITY.md, "run.h5 under kill -9").
+  if (const char* n = std::getenv("HOPPERFLOW_KILL_TRIALS")) {
+    std::mt19937 rng(1);
+    for (long k = std::stol(n); k > 0; --k)
+      trials.push_back({std::uniform_int_distribution<int>(1, 24)(rng), std::uniform_int_distribution<int>(0, 3000)(rng)});
+  }
   int survived_creation = 0;
   for (std::size_t trial = 0; trial < trials.size(); ++trial) {
     const std::string path = tmp.file("kill" + std::to_string(trial) + ".h5");
@@ -475,7 +536,7 @@ TEST(RunFile, SurvivesKillMinusNineAtAnyPoint) {
     w.close();
     EXPECT_EQ(hf::RunFileReader(path).frames().size(), frames.size() + 1);
   }
-  EXPECT_GE(survived_creation, 8);  // the trials that wait for a frame always find a file
+  EXPECT_GE(survived_creation, static_cast<int>(trials.size()) - 2);  // the trials that wait for a frame always find a file
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ bool has_eulerian_record(const RunFile& run) { return link_exists(run.handle(), 
 EulerianSeries read_eulerian_record(const RunFile& run, const HopperGeometry& hopper, double start, double end,
                                     const AnalysisSettings& settings) {
   const std::string g = kEulerianGroup;
-  H5Id group = open_group(run.handle(), g);
+  H5Id group = open_linked_group(run.handle(), g, run.path() + ": " + g);
   const auto recorded = read_verified_attributes(group, run.path() + ": " + g);
   for (const auto& [key, wanted] : sampling_settings_record(settings)) {
     auto it = recorded.find(key);

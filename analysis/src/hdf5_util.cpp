@@ -4,6 +4,7 @@
 #include <optional>
 #include <sstream>
 
+#include "io/h5.hpp"
 #include "io/run_file_checksums.hpp"
 
 namespace hf::analysis {
@@ -32,7 +33,9 @@ std::string format_number(double v) {
 }  // namespace
 
 H5Id::H5Id(hid_t id, Closer closer, const std::string& what) : id_(id), closer_(closer) {
-  if (id < 0) throw FileError("HDF5 error: " + what);
+  if (id >= 0) return;
+  const std::string why = h5::take_error();  // e.g. HDF5's checksum of a damaged header
+  throw FileError("HDF5 error: " + what + (why.empty() ? "" : ": " + why));
 }
 
 H5Id& H5Id::operator=(H5Id&& o) noexcept {
@@ -62,7 +65,13 @@ H5Id create_file(const std::string& path) {
 }
 
 H5Id open_group(hid_t loc, const std::string& name) {
-  return H5Id(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), H5Gclose, "missing group '" + name + "'");
+  return H5Id(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), H5Gclose, "cannot open group '" + name + "'");
+}
+
+H5Id open_linked_group(hid_t loc, const std::string& name, const std::string& what) {
+  const hid_t id = H5Gopen2(loc, name.c_str(), H5P_DEFAULT);
+  if (id < 0) throw FileError(what + " is damaged: HDF5 cannot open it (" + h5::take_error() + ")");
+  return H5Id(id, H5Gclose, "");
 }
 
 H5Id create_group(hid_t loc, const std::string& name) {
@@ -81,7 +90,14 @@ bool link_exists(hid_t loc, const std::string& path) {
       continue;
     }
     partial += (partial.empty() || partial.back() == '/') ? part : "/" + part;
-    if (H5Lexists(loc, partial.c_str(), H5P_DEFAULT) <= 0) return false;
+    const htri_t exists = H5Lexists(loc, partial.c_str(), H5P_DEFAULT);
+    if (exists == 0) return false;
+    if (exists < 0) {  // a group on the way HDF5 cannot read (e.g. its header's checksum failed)
+      const std::string why = h5::take_error();
+      char file[4096] = "";
+      H5Fget_name(loc, file, sizeof file);
+      throw FileError(std::string(file) + ": HDF5 cannot look up " + partial + " (" + why + "): the file is damaged");
+    }
   }
   return true;
 }

@@ -11,7 +11,7 @@ namespace hf::analysis {
 RunFile::RunFile(const std::string& path) : path_(path), file_(open_file_read(path)) {
   if (!link_exists(file_, "/config")) throw FileError(path + ": missing group /config");
   {
-    H5Id cfg = open_group(file_, "/config");
+    H5Id cfg = open_linked_group(file_, "/config", path + ": /config");
     config_ = read_verified_attributes(cfg, path + ": /config");
   }
   if (!link_exists(file_, "/grains/diameter")) throw FileError(path + ": missing dataset /grains/diameter");

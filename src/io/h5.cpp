@@ -22,13 +22,18 @@ herr_t collect_causes(unsigned n, const H5E_error2_t* e, void* out) {
 }
 }  // namespace
 
-void fail(const std::string& file, const std::string& what) {
+std::string take_error() {
   Causes c;
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, collect_causes, &c);
   H5Eclear2(H5E_DEFAULT);
   std::string detail = c.first;
   if (!c.last.empty() && c.last != c.first) detail += " (" + c.last + ")";
   std::replace(detail.begin(), detail.end(), '\n', ' ');  // HDF5's write errors span lines
+  return detail;
+}
+
+void fail(const std::string& file, const std::string& what) {
+  const std::string detail = take_error();
   throw IoError(file + ": " + what + (detail.empty() ? "" : ": " + detail));
 }
 
@@ -62,8 +67,19 @@ Id open_group(hid_t loc, const std::string& name, const std::string& file) {
   return Id(check(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), file, "opening group " + name), H5Gclose);
 }
 
+Id header_group_props(const std::string& file) {
+  // HDF5 caps both at 65535 (a 16-bit count in the header).
+  constexpr unsigned kMostInHeader = 65535;
+  Id p(check(H5Pcreate(H5P_GROUP_CREATE), file, "group creation list"), H5Pclose);
+  if (H5Pset_obj_track_times(p, 0) < 0 || H5Pset_attr_phase_change(p, kMostInHeader, kMostInHeader - 1) < 0 ||
+      H5Pset_link_phase_change(p, kMostInHeader, kMostInHeader - 1) < 0)
+    fail(file, "group creation list");
+  return p;
+}
+
 Id create_group(hid_t loc, const std::string& name, const std::string& file) {
-  return Id(check(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), file, "creating group " + name),
+  const Id gcpl = header_group_props(file);
+  return Id(check(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT), file, "creating group " + name),
             H5Gclose);
 }
 

@@ -52,14 +52,21 @@ class Id {
 
 // Silences HDF5's automatic error printing for this thread (idempotent).
 void quiet();
-// Throws IoError("<file>: <what>: <HDF5's outermost message> (<its innermost>)").
+// "<HDF5's outermost message> (<its innermost>)" of this thread's error stack, which it clears;
+// "" when the stack is empty.
+std::string take_error();
+// Throws IoError("<file>: <what>: " + take_error()).
 [[noreturn]] void fail(const std::string& file, const std::string& what);
 // Returns v, or throws when v < 0.
 hid_t check(hid_t v, const std::string& file, const std::string& what);
 
 bool exists(hid_t loc, const std::string& path);  // every component of path exists
 Id open_group(hid_t loc, const std::string& name, const std::string& file);
-Id create_group(hid_t loc, const std::string& name, const std::string& file);
+// Group creation list: no timestamps (the same run gives the same bytes), and every attribute
+// and link in the group's own object header, however many: at file format 1.8 that header is
+// checksummed, where dense storage would add a fractal heap and B-trees to trust.
+Id header_group_props(const std::string& file);
+Id create_group(hid_t loc, const std::string& name, const std::string& file);  // with header_group_props
 Id open_dataset(hid_t loc, const std::string& name, const std::string& file);
 
 // Strings are written variable-length or fixed-length UTF-8; both kinds are read. Variable-length

@@ -21,7 +21,9 @@ namespace hf {
 namespace {
 
 constexpr hsize_t kDischargeBlock = 1024;   // records per write
-constexpr hsize_t kDischargeChunk = 16384;  // records per chunk: new chunks (index updates) are rare
+// Records per chunk (4 KiB): a reference run's 700 records fill two. New chunks, which update
+// the chunk index in place, stay rare, and a short run's file is not mostly unused chunk space.
+constexpr hsize_t kDischargeChunk = 512;
 constexpr unsigned kFramesPerNode = 2048;   // entries of a symbol-table node of /frames
 constexpr std::size_t kFrameHeapBytes = 128 * 1024;  // name heap of /frames: 16384 names of 8 bytes
 const char* const kDischargeNames[3] = {"/discharge/time", "/discharge/grains_passed", "/discharge/mass_passed"};
@@ -34,9 +36,11 @@ std::string frame_name(std::size_t index) {
   return buf;
 }
 
-// Metadata reaches the disk only in H5Fflush (see run_file.hpp).
+// Metadata reaches the disk only in H5Fflush, and what it creates is at file format 1.8 (see
+// run_file.hpp); 1.10 allowed, for the file-space strategy's message.
 h5::Id file_access(const std::string& path) {
   h5::Id fapl(h5::check(H5Pcreate(H5P_FILE_ACCESS), path, "file access list"), H5Pclose);
+  if (H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V110) < 0) h5::fail(path, "file format bounds");
   H5AC_cache_config_t mdc;
   mdc.version = H5AC__CURR_CACHE_CONFIG_VERSION;
   if (H5Pget_mdc_config(fapl, &mdc) < 0) h5::fail(path, "reading metadata cache config");
@@ -166,10 +170,11 @@ RunFileWriter::RunFileWriter(const std::string& path, const Config& config, cons
   // Symbol-table nodes of kFramesPerNode entries: adding a frame appends to one in place,
   // and splits (whose writes can be torn by a kill) are rare.
   if (H5Pset_sym_k(fcpl, 16, kFramesPerNode / 2) < 0) h5::fail(path, "symbol table node size");
+  if (H5Pset_link_phase_change(fcpl, 64, 63) < 0) h5::fail(path, "root group's link storage");
   h5::Id fapl = file_access(path);
   s.file = h5::Id(h5::check(H5Fcreate(tmp.c_str(), H5F_ACC_EXCL, fcpl, fapl), tmp, "creating"), H5Fclose);
   try {
-    const auto gcpl = untimed(H5P_GROUP_CREATE, path);
+    const auto gcpl = h5::header_group_props(path);
     const auto dcpl = untimed(H5P_DATASET_CREATE, path);
     {
       h5::Id cfg(h5::check(H5Gcreate2(s.file, "/config", H5P_DEFAULT, gcpl, H5P_DEFAULT), path, "creating /config"),
@@ -206,11 +211,15 @@ RunFileWriter::RunFileWriter(const std::string& path, const Config& config, cons
                                     H5Dclose);
     }
     {
-      // A name heap big enough for kFrameHeapBytes / 8 frames is never moved (see append_frame).
+      // The one object of the format before 1.8: a symbol-table group, whose name heap (big
+      // enough for kFrameHeapBytes / 8 frames) never moves and whose nodes grow in place (see
+      // append_frame); HDF5 makes that kind only at the earliest format.
       auto fgcpl = untimed(H5P_GROUP_CREATE, path);
       H5Pset_local_heap_size_hint(fgcpl, kFrameHeapBytes);
+      if (H5Fset_libver_bounds(s.file, H5F_LIBVER_EARLIEST, H5F_LIBVER_V110) < 0) h5::fail(path, "file format bounds");
       s.frames = h5::Id(
           h5::check(H5Gcreate2(s.file, "/frames", H5P_DEFAULT, fgcpl, H5P_DEFAULT), path, "creating /frames"), H5Gclose);
+      if (H5Fset_libver_bounds(s.file, H5F_LIBVER_V18, H5F_LIBVER_V110) < 0) h5::fail(path, "file format bounds");
     }
     if (H5Fflush(s.file, H5F_SCOPE_GLOBAL) < 0) h5::fail(path, "flushing");
     // link() refuses an existing target: no window in which another run's file is replaced.
@@ -349,9 +358,7 @@ void RunFileWriter::append_frame(double time, const Particles& p, const std::vec
   // count; a kill inside it can at worst leave the newest link half-written, or written without
   // that count (reopen_for_resume repairs it).
   const std::string name = frame_name(s.next_frame);
-  auto gcpl = untimed(H5P_GROUP_CREATE, path);
-  // Links in the group's own header (new-style group): no symbol-table node per frame.
-  H5Pset_link_creation_order(gcpl, H5P_CRT_ORDER_TRACKED);
+  const auto gcpl = h5::header_group_props(path);
   const auto dcpl = untimed(H5P_DATASET_CREATE, path);
   h5::Id g(h5::check(H5Gcreate_anon(s.file, gcpl, H5P_DEFAULT), path, "creating frame " + name), H5Gclose);
   h5::write_double_attr(g, "time", time, path);

@@ -13,6 +13,11 @@
 //                        group (series_group.hpp; layout in docs/ANALYSIS.md)
 //   run.xdmf beside it   the frames for ParaView, rewritten (atomically) after each frame
 //
+// File format 1.8 (superblock and object headers of version 2, which HDF5 checksums), every
+// group's attributes and links in its own header; /frames alone is a symbol-table group with a
+// version-1 header (see below). Files written before session 11 are all version 1 and are read
+// as well.
+//
 // Surviving kill -9. Without SWMR (which cannot create the per-frame groups) HDF5 promises
 // nothing about a file between flushes: its metadata cache may write dirty B-tree nodes and
 // heaps in place at any time, and freed file space may be reused while the copy on disk still
