@@ -32,7 +32,7 @@ add_library(hopperflow_fuzz_analysis STATIC
   ${CMAKE_SOURCE_DIR}/analysis/src/eulerian_pass.cpp ${CMAKE_SOURCE_DIR}/analysis/src/sampling_settings.cpp
   ${CMAKE_SOURCE_DIR}/analysis/src/sampling_grid.cpp ${CMAKE_SOURCE_DIR}/analysis/src/hopper_geometry.cpp
   ${CMAKE_SOURCE_DIR}/analysis/src/eulerian_sampler.cpp ${CMAKE_SOURCE_DIR}/analysis/src/neighbour_search.cpp
-  ${CMAKE_SOURCE_DIR}/analysis/src/solid_fraction_kernel.cpp)
+  ${CMAKE_SOURCE_DIR}/analysis/src/solid_fraction_kernel.cpp ${CMAKE_SOURCE_DIR}/src/io/h5.cpp)
 target_include_directories(hopperflow_fuzz_analysis PUBLIC ${CMAKE_SOURCE_DIR}/analysis/src ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hopperflow_fuzz_analysis PUBLIC hopperflow_fuzz_text OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES})
 target_compile_definitions(hopperflow_fuzz_analysis PUBLIC ${HDF5_DEFINITIONS})

@@ -37,7 +37,11 @@ for t in "${targets[@]}"; do
   mkdir -p "$scratch"
   rc=0
   TIMEFORMAT='%U %S'  # bash's own time: user and system CPU seconds of the fuzzer
-  { time TMPDIR=$scratch nice -n 10 "$build/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  # The suppressions (fuzz/lsan.supp) name a function inside libhdf5, which has no frame
+  # pointers: only the slow unwinder sees it.
+  asan=""
+  [ "$t" = run_file ] && asan=fast_unwind_on_malloc=0
+  { time TMPDIR=$scratch ASAN_OPTIONS=$asan LSAN_OPTIONS=suppressions=$(realpath fuzz/lsan.supp) nice -n 10 "$build/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
       -print_final_stats=1 -artifact_prefix="$crashes/" "${keep_going[@]}" "$corpus" "fuzz/corpus/$t" >"$log" 2>&1; } 2>"$cpu" || rc=$?
   rm -rf "$scratch"
   last=$(grep -E '^#[0-9]+' "$log" | tail -1 || true)
