@@ -91,10 +91,11 @@ TEST(RunFullDisk, InTheFillsSecondCheckpointStopsKeepsTheFirstAndResumesToTheSam
   };
   const fs::path whole = dir.path / "whole";
   ASSERT_EQ(run_binary(with({"--out", whole.string()})), 0);
-  // The discharge's checkpoint holds the grains left in the hopper; the fill's first (at 0.5 of
-  // its 3.3) as many grains and fewer contacts, so 1.5 of the first is short of two fill
-  // checkpoints and more than one (checked below: the one kept is the fill's).
-  const auto room = static_cast<std::uintmax_t>(1.5 * static_cast<double>(fs::file_size(whole / "run.checkpoint.h5")));
+  // The fill's first checkpoint (at 0.5 of its 3.3), as a fill stopped unsettled at 0.6 leaves
+  // it: room for one and a half of it is more than one fill checkpoint and short of two.
+  const fs::path first = dir.path / "first";
+  ASSERT_EQ(run_binary(with({"--out", first.string(), "--set", "fill.max_time=0.6"})), 2);
+  const auto room = static_cast<std::uintmax_t>(1.5 * static_cast<double>(fs::file_size(first / "run.checkpoint.h5")));
   const fs::path out = dir.path / "full";
   fs::create_directories(out);
   const CommandOutput full = run_on_a_full_disk(with({"--out", out.string()}), out, room, ".checkpoint.");
