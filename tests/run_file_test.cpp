@@ -20,6 +20,7 @@
 #include "io/io_error.hpp"
 #include "io/run_file.hpp"
 #include "io/xdmf.hpp"
+#include "run_file.hpp"  // the analysis' reader
 
 namespace {
 namespace fs = std::filesystem;
@@ -257,6 +258,37 @@ TEST(RunFile, TornDischargeLengthsAreCutToTheShortest) {
   { auto w = hf::RunFileWriter::reopen_for_resume(path, 100.0); }
   EXPECT_EQ(shape_of(path, "/discharge/time").dims, (std::vector<hsize_t>{7}));
   EXPECT_EQ(shape_of(path, "/discharge/grains_passed").dims, (std::vector<hsize_t>{7}));
+}
+
+// A kill can leave the record's extent on disk without the chunk index entry of its newest chunk
+// (HDF5 orders neither write): the rows there read as the fill value and were never written.
+// Both readers, and a resume, stop where the written chunks end (h5::written_rows).
+TEST(RunFile, RecordsPastTheChunksTheIndexHoldsAreNotRead) {
+  TempDir tmp;
+  const std::string path = tmp.file("run.h5");
+  auto p = make_grains(2);
+  constexpr hsize_t kWritten = 1024;  // two whole chunks of 512
+  {
+    hf::RunFileWriter w(path, hf::Config(), p);
+    for (hsize_t i = 0; i < kWritten; ++i) w.append_discharge(0.01 * i, i, 0.5 * i);
+  }
+  {
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    for (const char* name : {"/discharge/time", "/discharge/grains_passed", "/discharge/mass_passed", "/discharge/checksum"}) {
+      const hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+      const hsize_t longer = kWritten + 100;  // into a third chunk, which is never written
+      ASSERT_GE(H5Dset_extent(d, &longer), 0) << name;
+      H5Dclose(d);
+    }
+    H5Fclose(f);
+  }
+  const auto d = hf::RunFileReader(path).discharge();
+  ASSERT_EQ(d.time.size(), kWritten);
+  for (hsize_t i = 0; i < kWritten; ++i) ASSERT_EQ(d.mass_passed[i], 0.5 * i) << i;
+  const auto analysed = hf::analysis::RunFile(path).discharge();  // verifies every record's checksum
+  EXPECT_EQ(analysed.time.size(), kWritten);
+  { auto w = hf::RunFileWriter::reopen_for_resume(path, 1e9); }
+  EXPECT_EQ(shape_of(path, "/discharge/checksum").dims, (std::vector<hsize_t>{kWritten}));
 }
 
 TEST(RunFile, RefusesToOverwriteAnExistingRunOrXdmf) {

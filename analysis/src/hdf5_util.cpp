@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "io/h5.hpp"
+#include "io/io_error.hpp"
 #include "io/run_file_checksums.hpp"
 
 namespace hf::analysis {
@@ -66,6 +67,16 @@ H5Id create_file(const std::string& path) {
 
 H5Id open_group(hid_t loc, const std::string& name) {
   return H5Id(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), H5Gclose, "cannot open group '" + name + "'");
+}
+
+std::size_t written_rows(hid_t loc, const std::string& name) {
+  char file[4096] = "";
+  H5Fget_name(loc, file, sizeof file);
+  try {
+    return h5::written_rows(loc, name, file);
+  } catch (const IoError& e) {
+    throw FileError(e.what());
+  }
 }
 
 H5Id open_linked_group(hid_t loc, const std::string& name, const std::string& what) {
@@ -243,9 +254,20 @@ template <class T>
 std::vector<T> read_all(hid_t loc, const std::string& name, hid_t memtype) {
   H5Id ds(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose, "missing dataset '" + name + "'");
   H5Id space(H5Dget_space(ds), H5Sclose, "dataspace of '" + name + "'");
-  const hssize_t n = H5Sget_simple_extent_npoints(space);
-  std::vector<T> out(std::max<hssize_t>(n, 0));
-  if (n > 0) check(H5Dread(ds, memtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "reading '" + name + "'");
+  // Of a chunked dataset, the rows in chunks that reached the disk (written_rows).
+  const int rank = std::max(H5Sget_simple_extent_ndims(space), 0);
+  std::vector<hsize_t> dims(rank);
+  H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+  if (rank > 0) dims[0] = written_rows(loc, name);
+  hsize_t n = 1;
+  for (hsize_t d : dims) n *= d;
+  std::vector<T> out(n);
+  if (n > 0) {
+    const std::vector<hsize_t> start(dims.size(), 0);
+    if (rank > 0) check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start.data(), nullptr, dims.data(), nullptr), "rows of '" + name + "'");
+    H5Id mem(H5Screate_simple(rank, dims.data(), nullptr), H5Sclose, "dataspace");
+    check(H5Dread(ds, memtype, rank > 0 ? mem.get() : H5S_ALL, space, H5P_DEFAULT, out.data()), "reading '" + name + "'");
+  }
   // A dataset written with the checksum of its values (run.h5's frames) is refused when they
   // changed on disk; HDF5 checksums metadata, not raw data.
   if (const auto written = read_checksum_attribute(ds)) {

@@ -75,16 +75,17 @@ DischargeRecord RunFile::discharge() const {
   r.mass_passed = read_doubles(file_, "/discharge/mass_passed");
   const bool counts = link_exists(file_, "/discharge/grains_passed");
   if (counts) r.grains_passed = read_doubles(file_, "/discharge/grains_passed");
-  // A kill -9 during a flush can leave the datasets extended by different amounts; the records
-  // up to the shortest length are all valid (the simulator writes data before lengths, and its
-  // own reader cuts the same way).
+  // A kill -9 during a flush can leave the datasets extended by different amounts, or extended
+  // over a chunk the chunk index never got; the records up to the shortest length in written
+  // chunks are all valid (the simulator writes data before lengths, and its own reader cuts the
+  // same way).
   std::size_t n = std::min(r.time.size(), r.mass_passed.size());
   if (counts) n = std::min(n, r.grains_passed.size());
   const bool summed = counts && link_exists(file_, "/discharge/checksum");  // not in files written before
   const std::vector<std::uint64_t> written = summed ? read_uint64(file_, "/discharge/checksum") : std::vector<std::uint64_t>{};
   if (summed) n = std::min(n, written.size());
   if (r.time.size() != n || r.mass_passed.size() != n || (counts && r.grains_passed.size() != n)) {
-    log_warning(path_ + ": /discharge datasets differ in length (interrupted run); using the first " +
+    log_warning(path_ + ": /discharge datasets differ in length or end in a chunk never written (interrupted run); using the first " +
                 std::to_string(n) + " records");
     r.time.resize(n);
     r.mass_passed.resize(n);

@@ -264,17 +264,52 @@ std::vector<hsize_t> dataset_dims(hid_t loc, const std::string& name, const std:
   return dims;
 }
 
+hsize_t written_rows(hid_t loc, const std::string& name, const std::string& file) {
+  const auto dims = dataset_dims(loc, name, file);
+  if (dims.empty()) return 1;  // a scalar
+  Id ds = open_dataset(loc, name, file);
+  Id dcpl(check(H5Dget_create_plist(ds), file, "creation list of " + name), H5Pclose);
+  if (H5Pget_layout(dcpl) != H5D_CHUNKED) return dims[0];
+  std::vector<hsize_t> chunk(dims.size()), offset(dims.size(), 0);
+  if (H5Pget_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data()) < 0) fail(file, "chunk shape of " + name);
+  // The end of the file's allocated space as its superblock has it: an index entry written in a
+  // flush the kill cut before the superblock points past it.
+  haddr_t eoa = 0;
+  {
+    Id f(check(H5Iget_file_id(ds), file, "file of " + name), H5Fclose);
+    if (H5Fget_eoa(f, &eoa) < 0) fail(file, "end of allocated space");
+  }
+  for (offset[0] = 0; offset[0] < dims[0]; offset[0] += chunk[0]) {
+    unsigned filters = 0;
+    haddr_t at = HADDR_UNDEF;
+    hsize_t bytes = 0;
+    if (H5Dget_chunk_info_by_coord(ds, offset.data(), &filters, &at, &bytes) < 0)
+      fail(file, "chunk index of " + name);
+    if (at == HADDR_UNDEF || at + bytes > eoa) return offset[0];
+  }
+  return dims[0];
+}
+
 void read_dataset(hid_t loc, const std::string& name, hid_t mem_type, void* out, const std::string& file) {
   Id ds = open_dataset(loc, name, file);
   if (H5Dread(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0) fail(file, "reading dataset " + name);
 }
 
 std::vector<double> read_doubles(hid_t loc, const std::string& name, const std::string& file) {
-  const auto dims = dataset_dims(loc, name, file);
+  std::vector<hsize_t> dims = dataset_dims(loc, name, file);
+  if (!dims.empty()) dims[0] = written_rows(loc, name, file);
   hsize_t n = 1;
   for (hsize_t d : dims) n *= d;
   std::vector<double> out(n);
-  if (n) read_dataset(loc, name, H5T_NATIVE_DOUBLE, out.data(), file);
+  if (n == 0) return out;
+  Id ds = open_dataset(loc, name, file);
+  Id fspace(check(H5Dget_space(ds), file, "dataspace of " + name), H5Sclose);
+  const std::vector<hsize_t> start(dims.size(), 0);
+  if (!dims.empty() && H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start.data(), nullptr, dims.data(), nullptr) < 0)
+    fail(file, "selecting the rows of " + name);
+  Id mspace(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), file, "dataspace"), H5Sclose);
+  if (H5Dread(ds, H5T_NATIVE_DOUBLE, dims.empty() ? H5S_ALL : mspace.get(), fspace, H5P_DEFAULT, out.data()) < 0)
+    fail(file, "reading dataset " + name);
   return out;
 }
 

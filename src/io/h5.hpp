@@ -94,7 +94,15 @@ void write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t me
 // via the returned dims (two-pass) -- use the typed helpers below.
 std::vector<hsize_t> dataset_dims(hid_t loc, const std::string& name, const std::string& file);
 void read_dataset(hid_t loc, const std::string& name, hid_t mem_type, void* out, const std::string& file);
+// Rows (along the first axis) of a dataset that reached the disk: its extent, cut at the first
+// chunk its chunk index does not hold or holds beyond the end of the file's allocated space. A
+// kill inside a flush can leave an extent written and the index entry of its newest chunk not
+// (those rows read as the fill value and were never written), or that entry written and the
+// superblock's end of file not (reading it fails): HDF5 orders none of these writes. A dataset
+// that is not chunked: its extent.
+hsize_t written_rows(hid_t loc, const std::string& name, const std::string& file);
 
+// The written rows only (written_rows), of a chunked dataset.
 std::vector<double> read_doubles(hid_t loc, const std::string& name, const std::string& file);
 std::vector<Vec3> read_vec3s(hid_t loc, const std::string& name, const std::string& file);
 template <class T>

@@ -284,11 +284,11 @@ RunFileWriter RunFileWriter::reopen_for_resume(const std::string& path, double t
   hsize_t len = std::numeric_limits<hsize_t>::max();
   for (int k = 0; k < 3; ++k) {
     s->discharge[k] = h5::open_dataset(s->file, kDischargeNames[k], path);
-    len = std::min<hsize_t>(len, h5::dataset_dims(s->file, kDischargeNames[k], path).at(0));
+    len = std::min<hsize_t>(len, h5::written_rows(s->file, kDischargeNames[k], path));
   }
   if (h5::exists(s->file, kDischargeChecksum)) {
     s->discharge_checksum = h5::open_dataset(s->file, kDischargeChecksum, path);
-    len = std::min<hsize_t>(len, h5::dataset_dims(s->file, kDischargeChecksum, path).at(0));
+    len = std::min<hsize_t>(len, h5::written_rows(s->file, kDischargeChecksum, path));
   }
   const auto times = h5::read_doubles(s->file, kDischargeNames[0], path);
   hsize_t keep = 0;
@@ -515,10 +515,10 @@ RunFileReader::Discharge RunFileReader::discharge() const {
   d.grains_passed = h5::read_doubles(file_, kDischargeNames[1], path_);
   d.mass_passed = h5::read_doubles(file_, kDischargeNames[2], path_);
   // Lengths differ only after a kill tore the flush that extended them; the records up to the
-  // shortest length are all valid (raw data is written before the lengths).
-  const std::size_t n = std::min({d.time.size(), d.grains_passed.size(), d.mass_passed.size()});
+  // shortest length in written chunks are all valid (raw data is written before the lengths).
+  std::size_t n = std::min({d.time.size(), d.grains_passed.size(), d.mass_passed.size()});
   if (d.time.size() != n || d.grains_passed.size() != n || d.mass_passed.size() != n) {
-    log_warning(path_ + ": /discharge datasets differ in length (interrupted run); using the first " +
+    log_warning(path_ + ": /discharge datasets differ in length or end in a chunk never written (interrupted run); using the first " +
                 std::to_string(n) + " records");
     d.time.resize(n);
     d.grains_passed.resize(n);

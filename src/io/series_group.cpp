@@ -111,16 +111,17 @@ SeriesGroup SeriesGroup::open(hid_t file, const std::string& group, const std::s
   s.time_ = h5::open_dataset(g, "time", path);
   std::istringstream names(h5::read_string_attr(g, kFieldsAttr, path));
   std::string name;
-  hsize_t len = rows_of(s.time_, path);
+  // Rows in chunks a kill kept out of the chunk index were never written (h5::written_rows).
+  hsize_t len = h5::written_rows(g, "time", path);
   // A record written before its rows carried checksums continues without them.
   if (h5::exists(g, kChecksum)) {
     s.checksum_ = h5::open_dataset(g, kChecksum, path);
-    len = std::min(len, rows_of(s.checksum_, path));
+    len = std::min(len, h5::written_rows(g, kChecksum, path));
   }
   while (std::getline(names, name, ',')) {
     s.fields_.push_back(h5::open_dataset(g, name, path));
     s.shapes_.push_back(row_shape_of(s.fields_.back(), path));
-    len = std::min(len, rows_of(s.fields_.back(), path));
+    len = std::min(len, h5::written_rows(g, name, path));
   }
   s.len_ = len;
   s.group_id_ = std::move(g);
@@ -142,9 +143,7 @@ std::vector<double> SeriesGroup::constant(const std::string& name) const {
 }
 
 void SeriesGroup::truncate_after(double time) {
-  std::vector<double> times(rows_of(time_, path_));
-  if (!times.empty() && H5Dread(time_, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, times.data()) < 0)
-    h5::fail(path_, "reading " + group_ + "/time");
+  const std::vector<double> times = h5::read_doubles(group_id_, "time", path_);
   hsize_t keep = 0;
   while (keep < len_ && keep < times.size() && times[keep] <= time) ++keep;
   set_rows(time_, keep, path_);
