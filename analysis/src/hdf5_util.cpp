@@ -70,10 +70,8 @@ H5Id open_group(hid_t loc, const std::string& name) {
 }
 
 std::size_t written_rows(hid_t loc, const std::string& name) {
-  char file[4096] = "";
-  H5Fget_name(loc, file, sizeof file);
   try {
-    return h5::written_rows(loc, name, file);
+    return h5::written_rows(loc, name, file_name(loc));
   } catch (const IoError& e) {
     throw FileError(e.what());
   }
@@ -105,9 +103,7 @@ bool link_exists(hid_t loc, const std::string& path) {
     if (exists == 0) return false;
     if (exists < 0) {  // a group on the way HDF5 cannot read (e.g. its header's checksum failed)
       const std::string why = h5::take_error();
-      char file[4096] = "";
-      H5Fget_name(loc, file, sizeof file);
-      throw FileError(std::string(file) + ": HDF5 cannot look up " + partial + " (" + why + "): the file is damaged");
+      throw FileError(file_name(loc) + ": HDF5 cannot look up " + partial + " (" + why + "): the file is damaged");
     }
   }
   return true;
