@@ -69,14 +69,6 @@ H5Id open_group(hid_t loc, const std::string& name) {
   return H5Id(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), H5Gclose, "cannot open group '" + name + "'");
 }
 
-std::size_t written_rows(hid_t loc, const std::string& name) {
-  try {
-    return h5::written_rows(loc, name, file_name(loc));
-  } catch (const IoError& e) {
-    throw FileError(e.what());
-  }
-}
-
 H5Id open_linked_group(hid_t loc, const std::string& name, const std::string& what) {
   const hid_t id = H5Gopen2(loc, name.c_str(), H5P_DEFAULT);
   if (id < 0) throw FileError(what + " is damaged: HDF5 cannot open it (" + h5::take_error() + ")");
@@ -249,20 +241,11 @@ namespace {
 template <class T>
 std::vector<T> read_all(hid_t loc, const std::string& name, hid_t memtype) {
   H5Id ds(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose, "missing dataset '" + name + "'");
-  H5Id space(H5Dget_space(ds), H5Sclose, "dataspace of '" + name + "'");
-  // Of a chunked dataset, the rows in chunks that reached the disk (written_rows).
-  const int rank = std::max(H5Sget_simple_extent_ndims(space), 0);
-  std::vector<hsize_t> dims(rank);
-  H5Sget_simple_extent_dims(space, dims.data(), nullptr);
-  if (rank > 0) dims[0] = written_rows(loc, name);
-  hsize_t n = 1;
-  for (hsize_t d : dims) n *= d;
-  std::vector<T> out(n);
-  if (n > 0) {
-    const std::vector<hsize_t> start(dims.size(), 0);
-    if (rank > 0) check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start.data(), nullptr, dims.data(), nullptr), "rows of '" + name + "'");
-    H5Id mem(H5Screate_simple(rank, dims.data(), nullptr), H5Sclose, "dataspace");
-    check(H5Dread(ds, memtype, rank > 0 ? mem.get() : H5S_ALL, space, H5P_DEFAULT, out.data()), "reading '" + name + "'");
+  std::vector<T> out;
+  try {  // of a chunked dataset, the rows in chunks that reached the disk
+    out = h5::read_written_rows<T>(ds, memtype, name, file_name(ds));
+  } catch (const IoError& e) {
+    throw FileError(e.what());
   }
   // A dataset written with the checksum of its values (run.h5's frames) is refused when they
   // changed on disk; HDF5 checksums metadata, not raw data.

@@ -37,9 +37,6 @@ class H5Id {
 H5Id open_file_read(const std::string& path);
 H5Id create_file(const std::string& path);  // truncates: callers decide about overwriting
 H5Id open_group(hid_t loc, const std::string& name);
-// h5::written_rows (the rows of a chunked dataset in chunks that reached the disk), its errors
-// as FileError.
-std::size_t written_rows(hid_t loc, const std::string& name);
 // A group known to be linked: if HDF5 cannot open it (at file format 1.8, the checksum of its
 // header failed), "<what> is damaged: HDF5 cannot open it (<HDF5's reasons>)".
 H5Id open_linked_group(hid_t loc, const std::string& name, const std::string& what);

@@ -254,8 +254,7 @@ void write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t me
   if (n > 0 && H5Dwrite(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) fail(file, "writing dataset " + name);
 }
 
-std::vector<hsize_t> dataset_dims(hid_t loc, const std::string& name, const std::string& file) {
-  Id ds = open_dataset(loc, name, file);
+std::vector<hsize_t> dims_of(hid_t ds, const std::string& name, const std::string& file) {
   Id space(check(H5Dget_space(ds), file, "dataspace of " + name), H5Sclose);
   const int rank = H5Sget_simple_extent_ndims(space);
   if (rank < 0) fail(file, "rank of " + name);
@@ -264,10 +263,14 @@ std::vector<hsize_t> dataset_dims(hid_t loc, const std::string& name, const std:
   return dims;
 }
 
-hsize_t written_rows(hid_t loc, const std::string& name, const std::string& file) {
-  const auto dims = dataset_dims(loc, name, file);
-  if (dims.empty()) return 1;  // a scalar
+std::vector<hsize_t> dataset_dims(hid_t loc, const std::string& name, const std::string& file) {
   Id ds = open_dataset(loc, name, file);
+  return dims_of(ds, name, file);
+}
+
+hsize_t written_rows(hid_t ds, const std::string& name, const std::string& file) {
+  const auto dims = dims_of(ds, name, file);
+  if (dims.empty()) return 1;  // a scalar
   Id dcpl(check(H5Dget_create_plist(ds), file, "creation list of " + name), H5Pclose);
   if (H5Pget_layout(dcpl) != H5D_CHUNKED) return dims[0];
   std::vector<hsize_t> chunk(dims.size()), offset(dims.size(), 0);
@@ -295,22 +298,25 @@ void read_dataset(hid_t loc, const std::string& name, hid_t mem_type, void* out,
   if (H5Dread(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0) fail(file, "reading dataset " + name);
 }
 
-std::vector<double> read_doubles(hid_t loc, const std::string& name, const std::string& file) {
-  std::vector<hsize_t> dims = dataset_dims(loc, name, file);
-  if (!dims.empty()) dims[0] = written_rows(loc, name, file);
-  hsize_t n = 1;
-  for (hsize_t d : dims) n *= d;
-  std::vector<double> out(n);
-  if (n == 0) return out;
-  Id ds = open_dataset(loc, name, file);
+void read_rows(hid_t ds, hsize_t rows, hid_t mem_type, void* out, const std::string& name, const std::string& file) {
+  std::vector<hsize_t> dims = dims_of(ds, name, file);
+  if (dims.empty() || rows == dims[0]) {
+    if (H5Dread(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0) fail(file, "reading dataset " + name);
+    return;
+  }
+  dims[0] = rows;
+  if (rows == 0) return;
   Id fspace(check(H5Dget_space(ds), file, "dataspace of " + name), H5Sclose);
   const std::vector<hsize_t> start(dims.size(), 0);
-  if (!dims.empty() && H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start.data(), nullptr, dims.data(), nullptr) < 0)
+  if (H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start.data(), nullptr, dims.data(), nullptr) < 0)
     fail(file, "selecting the rows of " + name);
   Id mspace(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), file, "dataspace"), H5Sclose);
-  if (H5Dread(ds, H5T_NATIVE_DOUBLE, dims.empty() ? H5S_ALL : mspace.get(), fspace, H5P_DEFAULT, out.data()) < 0)
-    fail(file, "reading dataset " + name);
-  return out;
+  if (H5Dread(ds, mem_type, mspace, fspace, H5P_DEFAULT, out) < 0) fail(file, "reading dataset " + name);
+}
+
+std::vector<double> read_doubles(hid_t loc, const std::string& name, const std::string& file) {
+  Id ds = open_dataset(loc, name, file);
+  return read_written_rows<double>(ds, H5T_NATIVE_DOUBLE, name, file);
 }
 
 std::vector<Vec3> read_vec3s(hid_t loc, const std::string& name, const std::string& file) {

@@ -93,14 +93,30 @@ void write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t me
 // Reads a whole dataset converting to mem_type; returns its dims; out must be sized by the caller
 // via the returned dims (two-pass) -- use the typed helpers below.
 std::vector<hsize_t> dataset_dims(hid_t loc, const std::string& name, const std::string& file);
+std::vector<hsize_t> dims_of(hid_t ds, const std::string& name, const std::string& file);  // of an open dataset
 void read_dataset(hid_t loc, const std::string& name, hid_t mem_type, void* out, const std::string& file);
-// Rows (along the first axis) of a dataset that reached the disk: its extent, cut at the first
+// Rows (along the first axis) of the open dataset `ds` (`name` for messages) that reached the
+// disk: its extent, cut at the first
 // chunk its chunk index does not hold or holds beyond the end of the file's allocated space. A
 // kill inside a flush can leave an extent written and the index entry of its newest chunk not
 // (those rows read as the fill value and were never written), or that entry written and the
 // superblock's end of file not (reading it fails): HDF5 orders none of these writes. A dataset
 // that is not chunked: its extent.
-hsize_t written_rows(hid_t loc, const std::string& name, const std::string& file);
+hsize_t written_rows(hid_t ds, const std::string& name, const std::string& file);
+// Reads rows [0, rows) of `ds`, every column, into `out`.
+void read_rows(hid_t ds, hsize_t rows, hid_t mem_type, void* out, const std::string& name, const std::string& file);
+// The written rows of `ds` (written_rows), every column, read as `mem_type` (which is T).
+template <class T>
+std::vector<T> read_written_rows(hid_t ds, hid_t mem_type, const std::string& name, const std::string& file) {
+  std::vector<hsize_t> dims = dims_of(ds, name, file);
+  const hsize_t rows = written_rows(ds, name, file);
+  if (!dims.empty()) dims[0] = rows;
+  hsize_t n = 1;
+  for (hsize_t d : dims) n *= d;
+  std::vector<T> out(n);
+  if (n) read_rows(ds, rows, mem_type, out.data(), name, file);
+  return out;
+}
 
 // The written rows only (written_rows), of a chunked dataset.
 std::vector<double> read_doubles(hid_t loc, const std::string& name, const std::string& file);

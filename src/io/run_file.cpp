@@ -284,11 +284,11 @@ RunFileWriter RunFileWriter::reopen_for_resume(const std::string& path, double t
   hsize_t len = std::numeric_limits<hsize_t>::max();
   for (int k = 0; k < 3; ++k) {
     s->discharge[k] = h5::open_dataset(s->file, kDischargeNames[k], path);
-    len = std::min<hsize_t>(len, h5::written_rows(s->file, kDischargeNames[k], path));
+    len = std::min<hsize_t>(len, h5::written_rows(s->discharge[k], kDischargeNames[k], path));
   }
   if (h5::exists(s->file, kDischargeChecksum)) {
     s->discharge_checksum = h5::open_dataset(s->file, kDischargeChecksum, path);
-    len = std::min<hsize_t>(len, h5::written_rows(s->file, kDischargeChecksum, path));
+    len = std::min<hsize_t>(len, h5::written_rows(s->discharge_checksum, kDischargeChecksum, path));
   }
   const auto times = h5::read_doubles(s->file, kDischargeNames[0], path);
   hsize_t keep = 0;
@@ -516,7 +516,7 @@ RunFileReader::Discharge RunFileReader::discharge() const {
   d.mass_passed = h5::read_doubles(file_, kDischargeNames[2], path_);
   // Lengths differ only after a kill tore the flush that extended them; the records up to the
   // shortest length in written chunks are all valid (raw data is written before the lengths).
-  std::size_t n = std::min({d.time.size(), d.grains_passed.size(), d.mass_passed.size()});
+  const std::size_t n = std::min({d.time.size(), d.grains_passed.size(), d.mass_passed.size()});
   if (d.time.size() != n || d.grains_passed.size() != n || d.mass_passed.size() != n) {
     log_warning(path_ + ": /discharge datasets differ in length or end in a chunk never written (interrupted run); using the first " +
                 std::to_string(n) + " records");

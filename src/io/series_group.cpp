@@ -53,20 +53,13 @@ h5::Id create_rows(hid_t parent, const std::string& leaf, hid_t type, const std:
                 H5Dclose);
 }
 
-std::vector<hsize_t> dims_of(hid_t ds, const std::string& path) {
-  h5::Id space(h5::check(H5Dget_space(ds), path, "dataspace"), H5Sclose);
-  std::vector<hsize_t> dims(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space)));
-  H5Sget_simple_extent_dims(space, dims.data(), nullptr);
-  return dims;
-}
-hsize_t rows_of(hid_t ds, const std::string& path) { return dims_of(ds, path).at(0); }
 std::vector<hsize_t> row_shape_of(hid_t ds, const std::string& path) {
-  const auto dims = dims_of(ds, path);
+  const auto dims = h5::dims_of(ds, "a time-series dataset", path);
   return std::vector<hsize_t>(dims.begin() + 1, dims.end());
 }
 
 void set_rows(hid_t ds, hsize_t rows, const std::string& path) {
-  std::vector<hsize_t> dims = dims_of(ds, path);
+  std::vector<hsize_t> dims = h5::dims_of(ds, "a time-series dataset", path);
   dims.at(0) = rows;
   if (H5Dset_extent(ds, dims.data()) < 0) h5::fail(path, "resizing a time-series dataset");
 }
@@ -112,16 +105,16 @@ SeriesGroup SeriesGroup::open(hid_t file, const std::string& group, const std::s
   std::istringstream names(h5::read_string_attr(g, kFieldsAttr, path));
   std::string name;
   // Rows in chunks a kill kept out of the chunk index were never written (h5::written_rows).
-  hsize_t len = h5::written_rows(g, "time", path);
+  hsize_t len = h5::written_rows(s.time_, "time", path);
   // A record written before its rows carried checksums continues without them.
   if (h5::exists(g, kChecksum)) {
     s.checksum_ = h5::open_dataset(g, kChecksum, path);
-    len = std::min(len, h5::written_rows(g, kChecksum, path));
+    len = std::min(len, h5::written_rows(s.checksum_, kChecksum, path));
   }
   while (std::getline(names, name, ',')) {
     s.fields_.push_back(h5::open_dataset(g, name, path));
     s.shapes_.push_back(row_shape_of(s.fields_.back(), path));
-    len = std::min(len, h5::written_rows(g, name, path));
+    len = std::min(len, h5::written_rows(s.fields_.back(), name, path));
   }
   s.len_ = len;
   s.group_id_ = std::move(g);
