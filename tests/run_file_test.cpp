@@ -485,7 +485,7 @@ TEST(RunFile, SurvivesKillMinusNineAtAnyPoint) {
   std::vector<std::pair<int, int>> trials = {{0, 0}, {0, 300}, {1, 0},   {2, 150}, {3, 700},
                                              {4, 50}, {5, 1200}, {6, 0}, {8, 400}, {10, 90}};
   // A measurement, not the suite's: HOPPERFLOW_KILL_TRIALS=N adds N kills drawn from seed 1
-  // (docs/RELIABILITY.md, "run.h5 under kill -9").
+  // (docs/RELIABILITY.md, "run_file on session 11's format", its kills).
   if (const char* n = std::getenv("HOPPERFLOW_KILL_TRIALS")) {
     std::mt19937 rng(1);
     for (long k = std::stol(n); k > 0; --k)
