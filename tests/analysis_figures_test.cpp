@@ -41,6 +41,7 @@ TEST(AnalysisFigures, MakeFiguresAndSweepFiguresWriteEveryPlot) {
   write_summary_json(r, (d / "summary.json").string());
   // A second "run" of the sweep: same analysis, another value of the varied key.
   fs::create_directories(d / "b");
+  const std::string first_angle = r.run_config.at("hopper.angle");
   r.run_config["hopper.angle"] = "70";
   write_summary_json(r, (d / "b" / "summary.json").string());
   fs::copy_file(d / "analysis.h5", d / "b" / "analysis.h5");
@@ -81,5 +82,22 @@ TEST(AnalysisFigures, MakeFiguresAndSweepFiguresWriteEveryPlot) {
             0);
   for (const char* name : {"sweep_four_panels.png", "sweep_four_panels.pdf", "sweep_cov_profiles.png"})
     EXPECT_TRUE(fs::exists(d / "sweep" / name)) << name;
+
+  // Once the analysis files are gone (a study's committed points), the COV profiles come from the
+  // summaries; summaries without them give the four panels alone.
+  fs::remove(d / "analysis.h5");
+  fs::remove(d / "b" / "analysis.h5");
+  const std::string sweep_of_summaries = "/usr/bin/python3 " + plots + "sweep_figures.py " + (d / "summary.json").string() +
+                                         " " + (d / "b" / "summary.json").string() + " --param hopper.angle --out ";
+  ASSERT_EQ(std::system((sweep_of_summaries + (d / "from_summaries").string() + " > /dev/null").c_str()), 0);
+  EXPECT_TRUE(fs::exists(d / "from_summaries" / "sweep_four_panels.png"));
+  EXPECT_GT(fs::exists(d / "from_summaries" / "sweep_cov_profiles.png") ? fs::file_size(d / "from_summaries" / "sweep_cov_profiles.png") : 0, 1000u);
+  r.datasets.erase("/axis/cov/speed");
+  write_summary_json(r, (d / "b" / "summary.json").string());
+  r.run_config["hopper.angle"] = first_angle;
+  write_summary_json(r, (d / "summary.json").string());
+  ASSERT_EQ(std::system((sweep_of_summaries + (d / "without").string() + " > /dev/null").c_str()), 0);
+  EXPECT_TRUE(fs::exists(d / "without" / "sweep_four_panels.png"));
+  EXPECT_FALSE(fs::exists(d / "without" / "sweep_cov_profiles.png"));
   fs::remove_all(d);
 }

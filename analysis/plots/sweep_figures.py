@@ -8,8 +8,10 @@ Four-panel plot against the varied parameter (its value is read from each summar
 config, key `section.key`): discharge rate; velocity mean +- std and COV at the probe; coordination
 mean +- std and COV at the probe; maximum autocorrelation of velocity and the period where it occurs
 (hollow: the dominant peak's lag of a run whose status is not "periodic").
-With analysis.h5 files (--analysis, or analysis.h5 beside each summary.json), also the axial COV
-profiles of velocity and coordination of all runs on one plot. PNG and PDF.
+Also the axial COV profiles of velocity and coordination of all runs on one plot: from the
+analysis.h5 files given with --analysis, else from each run's analysis.h5 beside its summary.json,
+else from the profiles its summary.json keeps (`axis_cov_profiles`, every ~0.1 D; a study commits
+summaries, not analysis files). Runs with neither are left out of that plot. PNG and PDF.
 """
 import argparse
 import os
@@ -35,6 +37,14 @@ def param_value(summary, param, path):
         return float(cfg[param])
     except ValueError:
         sys.exit(f"sweep_figures.py: {path}: config '{param}' = '{cfg[param]}' is not a number")
+
+
+def sort_key(label):
+    """Profiles in the order of the varied value (a label is "key = value")."""
+    try:
+        return (0, float(label.split(" = ", 1)[1]), label)
+    except (IndexError, ValueError):
+        return (1, 0.0, label)
 
 
 def four_panels(runs, param, out):
@@ -78,14 +88,25 @@ def four_panels(runs, param, out):
     return save(fig, out, "sweep_four_panels")
 
 
-def cov_profiles(files, param, out):
+def analysis_profiles(path, param):
+    a = Analysis(path)
+    return f"{param} = {a.config.get(param, '?')}", a["/grid/axis/z"], a["/axis/cov/speed"], a["/axis/cov/coordination"]
+
+
+def summary_profiles(summary, param):
+    """The profiles summary.json keeps (every ~0.1 D) for when analysis.h5 is gone; None if it has none."""
+    p = summary.get("axis_cov_profiles")
+    if p is None:
+        return None
+    col = lambda k: np.array([np.nan if v is None else v for v in p[k]], dtype=float)  # noqa: E731
+    return f"{param} = {summary.get('config', {}).get(param, '?')}", col("z"), col("speed"), col("coordination")
+
+
+def cov_profiles(profiles, out):
     fig, axes = plt.subplots(1, 2, figsize=(10, 5), sharey=True)
-    for path in files:
-        a = Analysis(path)
-        z = a["/grid/axis/z"]
-        lab = f"{param} = {a.config.get(param, '?')}"
-        axes[0].plot(a["/axis/cov/speed"], z, lw=1, label=lab)
-        axes[1].plot(a["/axis/cov/coordination"], z, lw=1, label=lab)
+    for lab, z, speed, coordination in profiles:
+        axes[0].plot(speed, z, lw=1, label=lab)
+        axes[1].plot(coordination, z, lw=1, label=lab)
     axes[0].set_xlabel("COV of velocity magnitude [-]")
     axes[1].set_xlabel("COV of coordination number [-]")
     axes[0].set_ylabel("height z on the axis [D]")
@@ -102,16 +123,23 @@ def main(argv=None):
     ap.add_argument("--param", required=True, help="the varied config key, e.g. hopper.angle")
     ap.add_argument("--out", required=True, help="directory for the PNG and PDF files")
     ap.add_argument("--analysis", nargs="*", default=None,
-                    help="analysis.h5 files for the COV profiles (default: analysis.h5 beside each summary)")
+                    help="analysis.h5 files for the COV profiles (default: analysis.h5 beside each summary, else the "
+                         "profiles the summary keeps)")
     args = ap.parse_args(argv)
     runs = [(param_value(load_summary(p), args.param, p), load_summary(p)) for p in args.summaries]
     written = four_panels(runs, args.param, args.out)
-    files = args.analysis
-    if files is None:
-        files = [os.path.join(os.path.dirname(os.path.abspath(p)), "analysis.h5") for p in args.summaries]
-        files = [f for f in files if os.path.exists(f)]
-    if files:
-        written += cov_profiles(files, args.param, args.out)
+    if args.analysis is not None:
+        profiles = [analysis_profiles(f, args.param) for f in args.analysis]
+    else:
+        # Each run's own analysis.h5 where it is still there, else the profiles of its summary.json.
+        profiles = []
+        for path, (_, summary) in zip(args.summaries, runs):
+            beside = os.path.join(os.path.dirname(os.path.abspath(path)), "analysis.h5")
+            p = analysis_profiles(beside, args.param) if os.path.exists(beside) else summary_profiles(summary, args.param)
+            if p is not None:
+                profiles.append(p)
+    if profiles:
+        written += cov_profiles(sorted(profiles, key=lambda p: sort_key(p[0])), args.out)
     for p in written:
         print(p)
     return 0

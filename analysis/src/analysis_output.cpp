@@ -1,5 +1,6 @@
 #include "analysis_output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -34,6 +35,29 @@ std::string json_object(const std::map<std::string, std::string>& m, const std::
     first = false;
   }
   return out + (first ? "}" : "\n" + indent + "}");
+}
+
+// The axial COV profiles of speed and coordination every ~0.1 D (the axis is sampled every 0.01 D,
+// the fields are smoothed over 5 D): what a series' COV-profile figure draws. A study commits its
+// points' summary.json, not their analysis.h5, so the figure can be drawn again in a later session.
+constexpr double kProfileSpacing = 0.1;
+
+std::string axis_cov_profiles_json(const AnalysisResult& r) {
+  const char* const paths[] = {"/grid/axis/z", "/axis/cov/speed", "/axis/cov/coordination"};
+  for (const char* p : paths)
+    if (!r.datasets.count(p)) return "";
+  const std::vector<double>& z = r.get(paths[0]);
+  const std::size_t stride =
+      z.size() < 2 ? 1 : std::max<std::size_t>(1, std::ceil(kProfileSpacing / (z[1] - z[0]) - 1e-9));
+  std::string out = "  \"axis_cov_profiles\": {";
+  const char* const names[] = {"z", "speed", "coordination"};
+  for (int k = 0; k < 3; ++k) {
+    out += std::string(k ? ",\n" : "\n") + "    " + json_string(names[k]) + ": [";
+    const std::vector<double>& v = r.get(paths[k]);
+    for (std::size_t i = 0; i < v.size(); i += stride) out += (i ? ", " : "") + json_number(v[i]);
+    out += "]";
+  }
+  return out + "\n  },\n";
 }
 
 std::string run_version(const AnalysisResult& r) {
@@ -79,6 +103,7 @@ std::string summary_json(const AnalysisResult& result) {
   std::string out = "{\n";
   for (const auto& [k, v] : result.summary) out += "  " + json_string(k) + ": " + json_number(v) + ",\n";
   for (const auto& [k, v] : result.summary_text) out += "  " + json_string(k) + ": " + json_string(v) + ",\n";
+  out += axis_cov_profiles_json(result);
   out += "  \"provenance\": {\n    \"run_file\": " + json_string(result.run_path) + ",\n    \"run_version\": " +
          json_string(run_version(result)) + ",\n    \"analysis_version\": " + json_string(version()) + "\n  },\n";
   out += "  \"config\": " + json_object(result.run_config, "  ") + ",\n";
