@@ -206,6 +206,26 @@ TEST(Config, UnknownKeyInFileNamesFileKeyAndClosestKey) {
             std::string::npos);
 }
 
+// Found by the config fuzzer (a timeout, session 12): a line of binary garbage read as a key of
+// hundreds of bytes cost an edit distance to every schema key, and the message quoted it whole.
+TEST(Config, AKeyTooLongToBeAMisspellingGetsNoSuggestionAndARunawayLineAShortMessage) {
+  const std::string garbage(100000, 'x');
+  TempIni ini("[sample]\n" + garbage + " = 1\n");
+  EXPECT_EQ(error_of([&] { hf::Config::load(ini.path.string()); }),
+            "config: " + ("sample." + garbage).substr(0, 200) + "... = '1': unknown key (in " + ini.path.string() +
+                "); no known key is near it (--help lists every key)");
+  // Up to 64 characters a name may still be a misspelling; from 65 on it is not taken for one.
+  hf::Config c;
+  const std::string near = "hopper.angle" + std::string(64 - 12, 'e');
+  EXPECT_NE(error_of([&] { c.apply_override(near + "=1"); }).find("; closest known key: "), std::string::npos);
+  EXPECT_NE(error_of([&] { c.apply_override(near + "e=1"); }).find("; no known key is near it"), std::string::npos);
+  // A known key's runaway value is quoted to 200 characters too.
+  TempIni value("[run]\nthreads = " + std::string(100000, '9') + "\n");
+  EXPECT_EQ(error_of([&] { hf::Config::load(value.path.string()); }),
+            "config: run.threads = '" + std::string(200, '9') + "...': an integer in [1, 256] (in " +
+                value.path.string() + ")");
+}
+
 TEST(Config, BadValueInFileNamesTheFile) {
   TempIni ini("[run]\nthreads = 0\n");
   EXPECT_EQ(error_of([&] { hf::Config::load(ini.path.string()); }),

@@ -87,8 +87,17 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return d[a.size()][b.size()];
 }
 
-// The known key nearest to an unknown one; a right key in the wrong section counts as near.
+// A name longer than this is no misspelling of a schema key (the longest has 31 characters), and its edit
+// distance to every key would cost its length times theirs: a line of binary garbage read as a key
+// took the fuzzer's build 0.3 s at 663 bytes, and grows with the line.
+constexpr std::size_t kLongestSuggestible = 64;
+// How much of a key or value an error message quotes: a runaway line stays a one-line message.
+constexpr std::size_t kQuotedChars = 200;
+
+// The known key nearest to an unknown one ("" for a name too long to be a misspelling); a right key
+// in the wrong section counts as near.
 std::string closest_key(const std::string& name) {
+  if (name.size() > kLongestSuggestible) return "";
   std::string best;
   std::size_t best_d = std::numeric_limits<std::size_t>::max();
   for (const auto& k : Config::schema()) {
@@ -104,15 +113,19 @@ const ConfigKey* find_key(const std::string& name) {
   return nullptr;
 }
 
+std::string nearest_key_text(const std::string& name) {
+  const std::string near = closest_key(name);
+  return near.empty() ? "no known key is near it" : "closest known key: " + near;
+}
+
 [[noreturn]] void unknown_key(const std::string& name, const std::string& value, const std::string& where) {
-  throw ConfigError("config: " + printable(name, std::string::npos) + " = '" + printable(value, std::string::npos) +
-                    "': unknown key" + where + "; closest known key: " +
-                    closest_key(name) + " (--help lists every key)");
+  throw ConfigError("config: " + printable(name, kQuotedChars) + " = '" + printable(value, kQuotedChars) +
+                    "': unknown key" + where + "; " + nearest_key_text(name) + " (--help lists every key)");
 }
 
 const ConfigKey& key_or_throw(const std::string& name) {
   if (const ConfigKey* k = find_key(name)) return *k;
-  throw ConfigError("config: " + name + ": not a key of the schema; closest known key: " + closest_key(name));
+  throw ConfigError("config: " + printable(name, kQuotedChars) + ": not a key of the schema; " + nearest_key_text(name));
 }
 
 std::string accepted(const ConfigKey& k) {
@@ -185,7 +198,7 @@ void set_checked(std::map<std::string, std::string>& values, const std::string& 
   const ConfigKey* k = find_key(name);
   if (!k) unknown_key(name, v, where);
   if (std::string e = check(*k, v); !e.empty())
-    throw ConfigError("config: " + name + " = '" + printable(v, std::string::npos) + "': " + e + where);
+    throw ConfigError("config: " + name + " = '" + printable(v, kQuotedChars) + "': " + e + where);
   values[name] = v;
 }
 
