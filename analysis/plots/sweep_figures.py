@@ -126,14 +126,15 @@ def main(argv=None):
                     help="analysis.h5 files for the COV profiles (default: analysis.h5 beside each summary, else the "
                          "profiles the summary keeps)")
     args = ap.parse_args(argv)
-    runs = [(param_value(load_summary(p), args.param, p), load_summary(p)) for p in args.summaries]
+    summaries = [load_summary(p) for p in args.summaries]
+    runs = [(param_value(s, args.param, p), s) for p, s in zip(args.summaries, summaries)]
     written = four_panels(runs, args.param, args.out)
     if args.analysis is not None:
         profiles = [analysis_profiles(f, args.param) for f in args.analysis]
     else:
         # Each run's own analysis.h5 where it is still there, else the profiles of its summary.json.
         profiles = []
-        for path, (_, summary) in zip(args.summaries, runs):
+        for path, summary in zip(args.summaries, summaries):
             beside = os.path.join(os.path.dirname(os.path.abspath(path)), "analysis.h5")
             p = analysis_profiles(beside, args.param) if os.path.exists(beside) else summary_profiles(summary, args.param)
             if p is not None:

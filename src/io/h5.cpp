@@ -269,7 +269,10 @@ std::vector<hsize_t> dataset_dims(hid_t loc, const std::string& name, const std:
 }
 
 hsize_t written_rows(hid_t ds, const std::string& name, const std::string& file) {
-  const auto dims = dims_of(ds, name, file);
+  return written_rows(ds, dims_of(ds, name, file), name, file);
+}
+
+hsize_t written_rows(hid_t ds, const std::vector<hsize_t>& dims, const std::string& name, const std::string& file) {
   if (dims.empty()) return 1;  // a scalar
   Id dcpl(check(H5Dget_create_plist(ds), file, "creation list of " + name), H5Pclose);
   if (H5Pget_layout(dcpl) != H5D_CHUNKED) return dims[0];
@@ -298,8 +301,9 @@ void read_dataset(hid_t loc, const std::string& name, hid_t mem_type, void* out,
   if (H5Dread(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0) fail(file, "reading dataset " + name);
 }
 
-void read_rows(hid_t ds, hsize_t rows, hid_t mem_type, void* out, const std::string& name, const std::string& file) {
-  std::vector<hsize_t> dims = dims_of(ds, name, file);
+void read_rows(hid_t ds, const std::vector<hsize_t>& extent, hsize_t rows, hid_t mem_type, void* out,
+               const std::string& name, const std::string& file) {
+  std::vector<hsize_t> dims = extent;
   if (dims.empty() || rows == dims[0]) {
     if (H5Dread(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0) fail(file, "reading dataset " + name);
     return;

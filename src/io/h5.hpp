@@ -103,18 +103,20 @@ void read_dataset(hid_t loc, const std::string& name, hid_t mem_type, void* out,
 // superblock's end of file not (reading it fails): HDF5 orders none of these writes. A dataset
 // that is not chunked: its extent.
 hsize_t written_rows(hid_t ds, const std::string& name, const std::string& file);
-// Reads rows [0, rows) of `ds`, every column, into `out`.
-void read_rows(hid_t ds, hsize_t rows, hid_t mem_type, void* out, const std::string& name, const std::string& file);
+// The same, given the dataset's extent `dims` (dims_of) when the caller has it already.
+hsize_t written_rows(hid_t ds, const std::vector<hsize_t>& dims, const std::string& name, const std::string& file);
+// Reads rows [0, rows) of `ds`, whose extent is `extent`, every column, into `out`.
+void read_rows(hid_t ds, const std::vector<hsize_t>& extent, hsize_t rows, hid_t mem_type, void* out,
+               const std::string& name, const std::string& file);
 // The written rows of `ds` (written_rows), every column, read as `mem_type` (which is T).
 template <class T>
 std::vector<T> read_written_rows(hid_t ds, hid_t mem_type, const std::string& name, const std::string& file) {
-  std::vector<hsize_t> dims = dims_of(ds, name, file);
-  const hsize_t rows = written_rows(ds, name, file);
-  if (!dims.empty()) dims[0] = rows;
-  hsize_t n = 1;
-  for (hsize_t d : dims) n *= d;
+  const std::vector<hsize_t> extent = dims_of(ds, name, file);
+  const hsize_t rows = written_rows(ds, extent, name, file);
+  hsize_t n = extent.empty() ? 1 : rows;
+  for (std::size_t k = 1; k < extent.size(); ++k) n *= extent[k];
   std::vector<T> out(n);
-  if (n) read_rows(ds, rows, mem_type, out.data(), name, file);
+  if (n) read_rows(ds, extent, rows, mem_type, out.data(), name, file);
   return out;
 }
 
