@@ -7,6 +7,7 @@
 #include <numbers>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "hdf5_util.hpp"
@@ -153,5 +154,39 @@ TEST(AnalysisCommand, HelpListsOptionsWithDefaults) {
   for (const char* opt : {"--probe-z arg (=40)", "--mls-radius arg (=5)", "--sf-cutoff arg (=8)", "--force",
                           "--probe-below-surface", "--window-start", "--axis-spacing arg (=0.01)", "--half-planes arg (=8)"})
     EXPECT_NE(help.find(opt), std::string::npos) << opt;
+  fs::remove_all(temp_dir());
+}
+
+// Found by the run_contents fuzzer (docs/RELIABILITY.md): a frame with a NaN or infinite
+// position reached the cell lists, whose cell coordinate of NaN was undefined. The simulator's
+// watchdog never writes such a state, so the reader refuses it as damage, naming the frame,
+// the grain and the value.
+TEST(AnalysisRunFile, FrameWithANonFinitePositionOrVelocityIsRefusedNamingFrameAndGrain) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  struct Case {
+    std::vector<double> position, velocity;
+    std::string what;
+  };
+  for (const Case& c : {Case{{0, 0, 1, 0, 0, nan}, {0, 0, -1, 0, 0, -1}, "position that is not finite (0, 0, nan)"},
+                        Case{{0, 0, 1, 0, 0, 2}, {0, 0, -1, inf, 0, -1}, "velocity that is not finite (inf, 0, -1)"}}) {
+    const fs::path p = temp_dir() / "nonfinite.h5";
+    fs::remove(p);
+    {
+      SyntheticRunWriter w(p.string(), synthetic_config({8, 50, 30}, 1, 2, 0.5), {1.0, 1.0, 1.0});
+      w.write_frame(1.0, {0, 2}, {0, 0, 1, 0, 0, 2}, {0, 0, -1, 0, 0, -1}, {3, 3});
+      w.write_frame(1.5, {0, 2}, c.position, c.velocity, {3, 3});
+    }
+    const RunFile run(p.string());
+    EXPECT_NO_THROW(run.read_frame(0));
+    try {
+      run.read_frame(1);
+      ADD_FAILURE() << "no exception for " << c.what;
+    } catch (const FileError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(p.string()), std::string::npos) << m;
+      EXPECT_NE(m.find("frame " + run.frames()[1].name), std::string::npos) << m;
+      EXPECT_NE(m.find("grain id 2 with a " + c.what), std::string::npos) << m;
+    }
+  }
   fs::remove_all(temp_dir());
 }

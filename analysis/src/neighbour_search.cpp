@@ -36,8 +36,10 @@ void CellList::build(const Frame& frame, double cell_size) {
   oy_ = *ymin;
   oz_ = *zmin;
   inv_cell_ = 1.0 / cell_size;
-  // Cap the cell count: a stray grain far away must not make the grid explode.
-  auto extent = [&](double lo, double hi) { return std::clamp(static_cast<int>((hi - lo) * inv_cell_) + 1, 1, 4096); };
+  // The cell count capped in doubles, before it becomes an int.
+  auto extent = [&](double lo, double hi) {
+    return static_cast<int>(std::clamp(std::floor((hi - lo) * inv_cell_) + 1, 1.0, double{kMaxCells}));
+  };
   nx_ = extent(*xmin, *xmax);
   ny_ = extent(*ymin, *ymax);
   nz_ = extent(*zmin, *zmax);

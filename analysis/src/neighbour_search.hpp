@@ -49,10 +49,16 @@ class CellList {
   }
 
  private:
-  int cell_coord(double v, double origin) const { return static_cast<int>(std::floor((v - origin) * inv_cell_)); }
+  // In doubles first: a grain or a point far outside the grid is a cell far outside it, not an
+  // int out of range (clamped to the grid's edge row anyway).
+  int cell_coord(double v, double origin) const {
+    const double c = std::floor((v - origin) * inv_cell_);
+    return !(c > -1) ? -1 : (c > kMaxCells ? kMaxCells : static_cast<int>(c));  // NaN too: -1
+  }
   int clamp_x(int c) const { return c < 0 ? 0 : (c >= nx_ ? nx_ - 1 : c); }
   static int clamp(int c, int n) { return c < 0 ? 0 : (c >= n ? n - 1 : c); }
 
+  static constexpr int kMaxCells = 4096;  // per axis: a stray grain far away must not make the grid explode
   SortedGrains grains_;
   std::vector<std::uint32_t> start_;  // prefix offsets, one per cell plus one
   double ox_ = 0, oy_ = 0, oz_ = 0, inv_cell_ = 1;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/log.hpp"
+#include "core/number_text.hpp"
 #include "io/run_file_checksums.hpp"
 
 namespace hf::analysis {
@@ -122,6 +123,13 @@ Frame RunFile::read_frame(std::size_t index) const {
     f.vy[i] = vel[3 * i + 1];
     f.vz[i] = vel[3 * i + 2];
     const std::uint32_t id = f.id[i];
+    // The simulator's watchdog stops a run before it writes a non-finite state, so one here is
+    // damage, and the cell lists could not place it.
+    for (const double* v : {&pos[3 * i], &vel[3 * i]})
+      if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+        throw FileError(path_ + ": frame " + info.name + " holds grain id " + std::to_string(id) + " with a " +
+                        (v == &pos[3 * i] ? "position" : "velocity") + " that is not finite (" + fmt(v[0]) + ", " +
+                        fmt(v[1]) + ", " + fmt(v[2]) + ")");
     if (id >= diameters_.size())
       throw FileError(path_ + ": frame " + info.name + " holds grain id " + std::to_string(id) +
                       " beyond /grains/diameter (" + std::to_string(diameters_.size()) + " grains)");
