@@ -39,6 +39,20 @@ target_compile_definitions(hopperflow_fuzz_analysis PUBLIC ${HDF5_DEFINITIONS})
 # clang keeps eulerian_sampler's omp simd loops scalar under the sanitizers and says so: speed only.
 target_compile_options(hopperflow_fuzz_analysis PRIVATE -Wno-pass-failed)
 
+# The rest of the analysis, for run_contents (the whole analyze on well-formed files): every
+# source but the command line, the simulator's in-situ sampler and the sweep tables, whose JSON
+# reader (a vector of pairs holding its own incomplete type) clang 14's libstdc++ mode refuses.
+file(GLOB HOPPERFLOW_FUZZ_ANALYZE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/analysis/src/*.cpp)
+get_target_property(HOPPERFLOW_FUZZ_ANALYSIS_SOURCES hopperflow_fuzz_analysis SOURCES)
+list(REMOVE_ITEM HOPPERFLOW_FUZZ_ANALYZE_SOURCES ${HOPPERFLOW_FUZZ_ANALYSIS_SOURCES}
+  ${CMAKE_SOURCE_DIR}/analysis/src/analyze_command.cpp ${CMAKE_SOURCE_DIR}/analysis/src/in_situ_sampler.cpp
+  ${CMAKE_SOURCE_DIR}/analysis/src/json_read.cpp ${CMAKE_SOURCE_DIR}/analysis/src/sweep_results.cpp
+  ${CMAKE_SOURCE_DIR}/analysis/src/study_table.cpp)
+add_library(hopperflow_fuzz_analyze STATIC ${HOPPERFLOW_FUZZ_ANALYZE_SOURCES} ${HOPPERFLOW_VERSION_CPP})
+add_dependencies(hopperflow_fuzz_analyze hopperflow_version)
+target_link_libraries(hopperflow_fuzz_analyze PUBLIC hopperflow_fuzz_analysis)
+target_compile_options(hopperflow_fuzz_analyze PRIVATE -Wno-pass-failed)
+
 add_custom_target(hopperflow_fuzz)
 function(hopperflow_fuzz_target name source code)
   add_executable(${name} ${source})
@@ -53,3 +67,4 @@ hopperflow_fuzz_target(mesh_stl_fuzz mesh_fuzz.cpp hopperflow_fuzz_text)
 target_compile_definitions(mesh_stl_fuzz PRIVATE HOPPERFLOW_FUZZ_MESH_EXT=".stl")
 hopperflow_fuzz_target(sweep_plan_fuzz sweep_plan_fuzz.cpp hopperflow_fuzz_text)
 hopperflow_fuzz_target(run_file_fuzz run_file_fuzz.cpp hopperflow_fuzz_analysis)
+hopperflow_fuzz_target(run_contents_fuzz run_contents_fuzz.cpp hopperflow_fuzz_analyze)

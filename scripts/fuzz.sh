@@ -6,7 +6,7 @@
 # build-fuzz/crashes/TARGET/; the run's output to build-fuzz/logs/TARGET.log.
 # Prints a line a target (CPU seconds, executions, coverage, crash files); exits 1 on any finding.
 # usage: scripts/fuzz.sh [SECONDS] [TARGET ...]   (targets: config grain_csv mesh_obj mesh_stl
-#        sweep_plan run_file; default all).  HOPPERFLOW_FUZZ_BUILD: the build folder.
+#        sweep_plan run_file run_contents; default all).  HOPPERFLOW_FUZZ_BUILD: the build folder.
 #        HOPPERFLOW_FUZZ_KEEP_GOING=1: go on after a finding (libFuzzer's -fork=1 -ignore_crashes=1),
 #        for run_file, where Debian's HDF5 crashes on corrupt files within seconds (docs/RELIABILITY.md).
 set -euo pipefail
@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 (($#)) && shift
 targets=("$@")
-((${#targets[@]})) || targets=(config grain_csv mesh_obj mesh_stl sweep_plan run_file)
+((${#targets[@]})) || targets=(config grain_csv mesh_obj mesh_stl sweep_plan run_file run_contents)
 build=${HOPPERFLOW_FUZZ_BUILD:-build-fuzz}
 keep_going=()
 [ "${HOPPERFLOW_FUZZ_KEEP_GOING:-0}" = 1 ] && keep_going=(-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1)
@@ -40,7 +40,7 @@ for t in "${targets[@]}"; do
   # The suppressions (fuzz/lsan.supp) name a function inside libhdf5, which has no frame
   # pointers: only the slow unwinder sees it.
   asan=""
-  [ "$t" = run_file ] && asan=fast_unwind_on_malloc=0
+  [[ $t = run_* ]] && asan=fast_unwind_on_malloc=0
   { time TMPDIR=$scratch ASAN_OPTIONS=$asan LSAN_OPTIONS=suppressions=$(realpath fuzz/lsan.supp) nice -n 10 "$build/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
       -print_final_stats=1 -artifact_prefix="$crashes/" "${keep_going[@]}" "$corpus" "fuzz/corpus/$t" >"$log" 2>&1; } 2>"$cpu" || rc=$?
   rm -rf "$scratch"

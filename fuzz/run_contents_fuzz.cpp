@@ -1,0 +1,186 @@
+// The whole of `hopperflow analyze` on run files that are sound HDF5 with arbitrary contents:
+// the bytes choose a /config (hopper, window, interval: numbers in and out of range, NaN, Inf or
+// text), grains, frames (times in and out of order, ids missing, repeated or beyond /grains,
+// positions and velocities anywhere) and a discharge record, SyntheticRunWriter writes them by
+// the contract, and analyze_run runs every pass on them with a coarse grid; then the summary
+// and the findings table are written. run_file's raw-byte mutations mostly break the HDF5
+// structure and stop in HDF5 or at a checksum; this target reaches the analysis' own checks
+// and arithmetic. FileError and std::invalid_argument are the documented refusals.
+#include <fuzzer/FuzzedDataProvider.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "analysis_output.hpp"
+#include "analyzer.hpp"
+#include "core/log.hpp"
+#include "findings_table.hpp"
+#include "fuzz_input.hpp"
+#include "synthetic_run.hpp"
+
+namespace an = hf::analysis;
+
+namespace {
+
+// Mostly a value in [lo, hi]; now and then NaN, an infinity or any double.
+double pick(FuzzedDataProvider& in, double lo, double hi) {
+  switch (in.ConsumeIntegralInRange<int>(0, 31)) {
+    case 28: return std::numeric_limits<double>::quiet_NaN();
+    case 29: return std::numeric_limits<double>::infinity();
+    case 30: return -std::numeric_limits<double>::infinity();
+    case 31: return in.ConsumeFloatingPoint<double>();
+    default: return in.ConsumeFloatingPointInRange<double>(lo, hi);
+  }
+}
+
+// A config value as the writer of run.h5 prints numbers, or text, or nothing at all.
+void put(FuzzedDataProvider& in, std::map<std::string, std::string>& config, const std::string& key, double lo,
+         double hi) {
+  switch (in.ConsumeIntegralInRange<int>(0, 15)) {
+    case 14: config.erase(key); return;
+    case 15: config[key] = in.ConsumeRandomLengthString(12); return;
+    default: {
+      char b[40];
+      std::snprintf(b, sizeof b, "%.17g", pick(in, lo, hi));
+      config[key] = b;
+    }
+  }
+}
+
+void write_run(FuzzedDataProvider& in, const std::string& path) {
+  an::HopperGeometry hopper;
+  hopper.outlet_diameter = in.ConsumeFloatingPointInRange<double>(2, 12);
+  hopper.angle_deg = in.ConsumeFloatingPointInRange<double>(45, 90);
+  hopper.height = in.ConsumeFloatingPointInRange<double>(4, 30);
+  const double t0 = in.ConsumeFloatingPointInRange<double>(0, 2);
+  const double interval = in.ConsumeFloatingPointInRange<double>(0.002, 0.1);
+  const int frames = in.ConsumeIntegralInRange<int>(0, 16);
+  auto config = an::synthetic_config(hopper, t0, t0 + (frames - 1) * interval, interval);
+  if (in.ConsumeBool()) {
+    put(in, config, "hopper.outlet_diameter", 0, 20);
+    put(in, config, "hopper.angle", 0, 120);
+    put(in, config, "hopper.height", -5, 40);
+    put(in, config, "output.window_start", -1, 3);
+    put(in, config, "output.window_end", -1, 3);
+    put(in, config, "output.interval", -0.01, 0.2);
+  }
+  const std::size_t grains = in.ConsumeIntegralInRange<std::size_t>(0, 200);
+  std::vector<double> diameter(grains);
+  for (double& d : diameter) d = in.ConsumeBool() ? 1.0 : pick(in, 0.2, 3);
+  an::SyntheticRunWriter::Options options;
+  options.single_precision = in.ConsumeBool();
+  options.fixed_length_strings = in.ConsumeBool();
+  options.angular_velocity = in.ConsumeBool();
+  an::SyntheticRunWriter w(path, config, diameter, options);
+
+  an::DischargeRecord d;
+  const int records = in.ConsumeIntegralInRange<int>(0, 60);
+  for (int k = 0; k < records; ++k) {
+    d.time.push_back(in.ConsumeIntegralInRange<int>(0, 7) == 7 ? pick(in, -1, 5) : 0.05 * k);
+    d.mass_passed.push_back(pick(in, 0, 1000));
+    d.grains_passed.push_back(pick(in, 0, 1000));
+  }
+  if (in.ConsumeIntegralInRange<int>(0, 7) == 7 && !d.time.empty()) d.mass_passed.pop_back();  // lengths that disagree
+  w.write_discharge(d);
+
+  // Grains at sites inside the hopper (a byte per coordinate), a flow whose speed and
+  // coordination oscillate with a period of the input's choosing, so that the period search
+  // has something to find; odd values (NaN, far away, an id repeated or beyond /grains) go
+  // where the input puts them.
+  const double r_top = hopper.wall_radius(hopper.height);
+  auto unit = [&in] { return in.ConsumeIntegral<std::uint8_t>() / 255.0; };
+  std::vector<double> site(3 * grains);
+  for (std::size_t g = 0; g < grains; ++g) {
+    site[3 * g] = (2 * unit() - 1) * r_top;
+    site[3 * g + 1] = (2 * unit() - 1) * r_top;
+    site[3 * g + 2] = unit() * (hopper.height + 2) - 1;
+  }
+  const double period = in.ConsumeFloatingPointInRange<double>(0.005, 1);
+  const double wave_speed = in.ConsumeFloatingPointInRange<double>(-100, 100);
+  const double amplitude = in.ConsumeFloatingPointInRange<double>(0, 1);
+  for (int f = 0; f < frames; ++f) {
+    const double time = in.ConsumeIntegralInRange<int>(0, 15) == 15 ? pick(in, -1, 5) : t0 + f * interval;
+    std::vector<std::uint32_t> id(grains);
+    std::vector<double> position(site), velocity(3 * grains, 0.0);
+    std::vector<std::uint16_t> coordination(grains);
+    for (std::size_t g = 0; g < grains; ++g) {
+      id[g] = static_cast<std::uint32_t>(g);
+      const double phase = 2 * M_PI * (time / period - site[3 * g + 2] / wave_speed);
+      velocity[3 * g + 2] = -(1 + amplitude * std::sin(phase));
+      position[3 * g + 2] += velocity[3 * g + 2] * (time - t0);
+      const double c = 4.5 + 2 * amplitude * std::sin(phase + 1);  // NaN at a NaN time
+      coordination[g] = c >= 0 && c < 12 ? static_cast<std::uint16_t>(c) : 0;
+    }
+    // Most frames clean, some with one to three odd values.
+    for (int odd = std::max(0, in.ConsumeIntegralInRange<int>(-12, 3)); odd > 0 && grains > 0; --odd) {
+      const std::size_t g = in.ConsumeIntegralInRange<std::size_t>(0, grains - 1);
+      switch (in.ConsumeIntegralInRange<int>(0, 4)) {
+        case 0: id[g] = in.ConsumeIntegralInRange<std::uint32_t>(0, static_cast<std::uint32_t>(grains) + 2); break;
+        case 1: position[3 * g + in.ConsumeIntegralInRange<int>(0, 2)] = pick(in, -50, 50); break;
+        case 2: velocity[3 * g + in.ConsumeIntegralInRange<int>(0, 2)] = pick(in, -50, 50); break;
+        case 3: coordination[g] = in.ConsumeIntegral<std::uint16_t>(); break;
+        default:  // a grain left out of this frame
+          id.erase(id.begin() + g);
+          position.erase(position.begin() + 3 * g, position.begin() + 3 * g + 3);
+          velocity.erase(velocity.begin() + 3 * g, velocity.begin() + 3 * g + 3);
+          coordination.erase(coordination.begin() + g);
+          odd = 1;  // the sizes changed: nothing more in this frame
+      }
+    }
+    w.write_frame(time, id, position, velocity, coordination);
+  }
+}
+
+// HOPPERFLOW_FUZZ_SHOW_REFUSALS=1: each refusal's message on stderr, to see how deep inputs get
+// (nullptr: the input was analysed to the end).
+void show_refusal(const std::exception* e) {
+  static const bool show = std::getenv("HOPPERFLOW_FUZZ_SHOW_REFUSALS") != nullptr;
+  if (show) std::fprintf(stderr, e ? "refused: %s\n" : "analysed%s\n", e ? e->what() : "");
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // HDF5 would print its error stack on every refusal
+  hf::set_log_sink([](hf::LogLevel, const std::string&) {});  // the analysis' warnings, on most inputs
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  FuzzedDataProvider in(data, size);
+  const std::string run = hf::fuzz::scratch_dir() + "/run.h5";
+  std::remove(run.c_str());
+  try {
+    write_run(in, run);
+  } catch (const an::FileError&) {
+    return 0;  // a file the writer could not make (not what is under test)
+  }
+  an::AnalysisSettings s;
+  // Coarse, so that an input takes milliseconds: every pass still runs.
+  s.half_planes = 2;
+  s.grid_points = 12;
+  s.axis_spacing = 1;
+  s.threads = 1;
+  s.stack_periods = 2;
+  s.probe_z = in.ConsumeIntegralInRange<int>(0, 7) == 7 ? pick(in, -2, 40) : in.ConsumeFloatingPointInRange<double>(0.5, 20);
+  if (in.ConsumeBool()) s.probe_below_surface = in.ConsumeFloatingPointInRange<double>(0, 12);
+  s.source = in.ConsumeBool() ? "frames" : "auto";
+  try {
+    const an::AnalysisResult result = an::analyze_run(run, s);
+    an::write_summary_json(result, hf::fuzz::scratch_dir() + "/summary.json");
+    (void)an::findings_table(result);
+    show_refusal(nullptr);
+  } catch (const an::FileError& e) {
+    show_refusal(&e);
+  } catch (const std::invalid_argument& e) {
+    show_refusal(&e);
+  }
+  return 0;
+}
