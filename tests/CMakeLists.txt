@@ -57,7 +57,8 @@ add_test(NAME RestoreStudyPoints.CommittedSummariesGiveTheCommittedFitAndOverwri
 # The fuzzers of fuzz/ for 10 s each, their clang build included (docs/RELIABILITY.md "Fuzzing"):
 # a fresh clone runs every reader on its seeds and some thousands of mutations of them. Not
 # run_file: Debian's HDF5 itself crashes on corrupt files within seconds, a finding outside this
-# code that would fail the suite at random; scripts/fuzz.sh runs it by hand.
+# code that would fail the suite at random; nor run_contents, whose sanitizer build of the whole
+# analysis would take minutes of the suite's ten. scripts/fuzz.sh runs both by hand.
 add_test(NAME Fuzz.TextAndMeshReadersTenSecondsEachWithoutFinding
   COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh 10 config grain_csv mesh_obj mesh_stl sweep_plan)
 set_tests_properties(Fuzz.TextAndMeshReadersTenSecondsEachWithoutFinding PROPERTIES TIMEOUT 600)
