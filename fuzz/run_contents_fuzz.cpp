@@ -163,7 +163,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;  // a file the writer could not make (not what is under test)
   }
   an::AnalysisSettings s;
-  // Coarse, so that an input takes milliseconds: every pass still runs.
+  // Coarse, so that an input takes tens of milliseconds under the sanitizers: every pass still runs.
   s.half_planes = 2;
   s.grid_points = 12;
   s.axis_spacing = 1;
