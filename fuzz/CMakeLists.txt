@@ -40,8 +40,7 @@ target_compile_definitions(hopperflow_fuzz_analysis PUBLIC ${HDF5_DEFINITIONS})
 target_compile_options(hopperflow_fuzz_analysis PRIVATE -Wno-pass-failed)
 
 # The rest of the analysis, for run_contents (the whole analyze on well-formed files): every
-# source but the command line, the simulator's in-situ sampler and the sweep tables, whose JSON
-# reader (a vector of pairs holding its own incomplete type) clang 14's libstdc++ mode refuses.
+# source but the command line, the simulator's in-situ sampler and the sweep tables.
 file(GLOB HOPPERFLOW_FUZZ_ANALYZE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/analysis/src/*.cpp)
 get_target_property(HOPPERFLOW_FUZZ_ANALYSIS_SOURCES hopperflow_fuzz_analysis SOURCES)
 list(REMOVE_ITEM HOPPERFLOW_FUZZ_ANALYZE_SOURCES ${HOPPERFLOW_FUZZ_ANALYSIS_SOURCES}

@@ -21,16 +21,16 @@ TEST(JsonRead, ReadsBackWhatTheAnalysisWrites) {
   const JsonValue v = parse_json(text);
   ASSERT_EQ(v.kind, JsonValue::Kind::Object);
   ASSERT_EQ(v.members.size(), 5u);
-  EXPECT_EQ(v.members[0].first, "period");
-  EXPECT_EQ(v.members[0].second.kind, JsonValue::Kind::Number);
-  EXPECT_EQ(v.members[0].second.text, "0.545");  // json_number's 12 digits, kept as written
-  EXPECT_EQ(v.members[1].second.kind, JsonValue::Kind::Null);
-  EXPECT_EQ(v.members[2].second.text, tricky);
-  const JsonValue& config = v.members[3].second;
+  EXPECT_EQ(v.members[0].key, "period");
+  EXPECT_EQ(v.members[0].value.kind, JsonValue::Kind::Number);
+  EXPECT_EQ(v.members[0].value.text, "0.545");  // json_number's 12 digits, kept as written
+  EXPECT_EQ(v.members[1].value.kind, JsonValue::Kind::Null);
+  EXPECT_EQ(v.members[2].value.text, tricky);
+  const JsonValue& config = v.members[3].value;
   ASSERT_EQ(config.members.size(), 2u);
-  EXPECT_EQ(config.members[0].second.text, "1e5");
-  EXPECT_EQ(config.members[1].second.text, "");
-  const JsonValue& list = v.members[4].second;
+  EXPECT_EQ(config.members[0].value.text, "1e5");
+  EXPECT_EQ(config.members[1].value.text, "");
+  const JsonValue& list = v.members[4].value;
   ASSERT_EQ(list.items.size(), 5u);
   EXPECT_EQ(list.items[1].text, "-2.5e-3");
   EXPECT_EQ(list.items[2].kind, JsonValue::Kind::Bool);

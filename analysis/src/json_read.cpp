@@ -1,6 +1,7 @@
 #include "json_read.hpp"
 
 #include <cstdlib>
+#include <utility>
 
 namespace hf::analysis {
 namespace {
@@ -49,7 +50,7 @@ class Parser {
         space();
         std::string key = string();
         expect(':');
-        v.members.emplace_back(std::move(key), value(depth + 1));
+        v.members.push_back({std::move(key), value(depth + 1)});
       } while (take(','));
       expect('}');
     } else if (c == '[') {
