@@ -9,6 +9,9 @@
 #        sweep_plan run_file run_contents; default all).  HOPPERFLOW_FUZZ_BUILD: the build folder.
 #        HOPPERFLOW_FUZZ_KEEP_GOING=1: go on after a finding (libFuzzer's -fork=1 -ignore_crashes=1),
 #        for run_file, where Debian's HDF5 crashes on corrupt files within seconds (docs/RELIABILITY.md).
+#        HOPPERFLOW_FUZZ_TIMEOUT: seconds of wall time an input may take (default 10). libFuzzer's
+#        timeout is an alarm, not CPU time: beside other work at a lower nice a fuzzer can wait
+#        that long for the CPU, so a timeout found on a busy machine must be re-run alone.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -30,7 +33,7 @@ for t in "${targets[@]}"; do
   mkdir -p "$corpus" "$crashes" "$(dirname "$log")"
   cpu=$build/logs/$t.cpu stamp=$build/logs/$t.start
   touch "$stamp"  # findings of earlier runs stay in $crashes but count only there
-  # -timeout 10: one input of a few KB taking seconds is a hang worth keeping.
+  # -timeout 10 by default: one input of a few KB taking seconds is a hang worth keeping.
   # The targets' scratch folders (fuzz/fuzz_input.cpp) go here: a sanitizer's report ends a
   # fuzzer without its cleanup, and -fork ends many.
   scratch=$(realpath "$build")/tmp/$t
@@ -41,7 +44,7 @@ for t in "${targets[@]}"; do
   # pointers: only the slow unwinder sees it.
   asan=""
   [[ $t = run_* ]] && asan=fast_unwind_on_malloc=0
-  { time TMPDIR=$scratch ASAN_OPTIONS=$asan LSAN_OPTIONS=suppressions=$(realpath fuzz/lsan.supp) nice -n 10 "$build/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  { time TMPDIR=$scratch ASAN_OPTIONS=$asan LSAN_OPTIONS=suppressions=$(realpath fuzz/lsan.supp) nice -n 10 "$build/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout="${HOPPERFLOW_FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 \
       -print_final_stats=1 -artifact_prefix="$crashes/" "${keep_going[@]}" "$corpus" "fuzz/corpus/$t" >"$log" 2>&1; } 2>"$cpu" || rc=$?
   rm -rf "$scratch"
   last=$(grep -E '^#[0-9]+' "$log" | tail -1 || true)
