@@ -1,7 +1,6 @@
 // The analysis' cell list (neighbour_search.hpp): what a query around a point is offered.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <set>
 
 #include "neighbour_search.hpp"
