@@ -102,9 +102,12 @@ void write_run(FuzzedDataProvider& in, const std::string& path) {
     site[3 * g + 1] = (2 * unit() - 1) * r_top;
     site[3 * g + 2] = unit() * (hopper.height + 2) - 1;
   }
-  const double period = in.ConsumeFloatingPointInRange<double>(0.005, 1);
-  const double wave_speed = in.ConsumeFloatingPointInRange<double>(-100, 100);
-  const double amplitude = in.ConsumeFloatingPointInRange<double>(0, 1);
+  an::PeriodicFlow flow;
+  flow.period = in.ConsumeFloatingPointInRange<double>(0.005, 1);
+  flow.wave_speed = in.ConsumeFloatingPointInRange<double>(-100, 100);
+  flow.speed_amplitude = in.ConsumeFloatingPointInRange<double>(0, 1);
+  flow.coordination_mean = 4.5;
+  flow.coordination_amplitude = 2 * flow.speed_amplitude;
   for (int f = 0; f < frames; ++f) {
     const double time = in.ConsumeIntegralInRange<int>(0, 15) == 15 ? pick(in, -1, 5) : t0 + f * interval;
     std::vector<std::uint32_t> id(grains);
@@ -112,10 +115,10 @@ void write_run(FuzzedDataProvider& in, const std::string& path) {
     std::vector<std::uint16_t> coordination(grains);
     for (std::size_t g = 0; g < grains; ++g) {
       id[g] = static_cast<std::uint32_t>(g);
-      const double phase = 2 * M_PI * (time / period - site[3 * g + 2] / wave_speed);
-      velocity[3 * g + 2] = -(1 + amplitude * std::sin(phase));
+      velocity[3 * g + 2] = -flow.speed(site[3 * g + 2], time);
       position[3 * g + 2] += velocity[3 * g + 2] * (time - t0);
-      const double c = 4.5 + 2 * amplitude * std::sin(phase + 1);  // NaN at a NaN time
+      // Not dithered_coordination: at a NaN time c is NaN, which it would cast.
+      const double c = flow.coordination(site[3 * g + 2], time);
       coordination[g] = c >= 0 && c < 12 ? static_cast<std::uint16_t>(c) : 0;
     }
     // Most frames clean, some with one to three odd values.
@@ -138,11 +141,11 @@ void write_run(FuzzedDataProvider& in, const std::string& path) {
   }
 }
 
-// HOPPERFLOW_FUZZ_SHOW_REFUSALS=1: each refusal's message on stderr, to see how deep inputs get
-// (nullptr: the input was analysed to the end).
-void show_refusal(const std::exception* e) {
-  static const bool show = std::getenv("HOPPERFLOW_FUZZ_SHOW_REFUSALS") != nullptr;
-  if (show) std::fprintf(stderr, e ? "refused: %s\n" : "analysed%s\n", e ? e->what() : "");
+// HOPPERFLOW_FUZZ_SHOW_REFUSALS=1: how far each input got ("analysed", or the refusal) on
+// stderr, to see how deep inputs go.
+void show(const std::string& outcome) {
+  static const bool on = std::getenv("HOPPERFLOW_FUZZ_SHOW_REFUSALS") != nullptr;
+  if (on) std::fprintf(stderr, "%s\n", outcome.c_str());
 }
 
 }  // namespace
@@ -176,11 +179,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const an::AnalysisResult result = an::analyze_run(run, s);
     an::write_summary_json(result, hf::fuzz::scratch_dir() + "/summary.json");
     (void)an::findings_table(result);
-    show_refusal(nullptr);
+    show("analysed");
   } catch (const an::FileError& e) {
-    show_refusal(&e);
+    show(std::string("refused: ") + e.what());
   } catch (const std::invalid_argument& e) {
-    show_refusal(&e);
+    show(std::string("refused: ") + e.what());
   }
   return 0;
 }

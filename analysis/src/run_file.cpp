@@ -125,11 +125,13 @@ Frame RunFile::read_frame(std::size_t index) const {
     const std::uint32_t id = f.id[i];
     // The simulator's watchdog stops a run before it writes a non-finite state, so one here is
     // damage, and the cell lists could not place it.
-    for (const double* v : {&pos[3 * i], &vel[3 * i]})
+    auto refuse_unless_finite = [&](const double* v, const char* what) {
       if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
-        throw FileError(path_ + ": frame " + info.name + " holds grain id " + std::to_string(id) + " with a " +
-                        (v == &pos[3 * i] ? "position" : "velocity") + " that is not finite (" + fmt(v[0]) + ", " +
-                        fmt(v[1]) + ", " + fmt(v[2]) + ")");
+        throw FileError(path_ + ": frame " + info.name + " holds grain id " + std::to_string(id) + " with a " + what +
+                        " that is not finite (" + fmt(v[0]) + ", " + fmt(v[1]) + ", " + fmt(v[2]) + ")");
+    };
+    refuse_unless_finite(&pos[3 * i], "position");
+    refuse_unless_finite(&vel[3 * i], "velocity");
     if (id >= diameters_.size())
       throw FileError(path_ + ": frame " + info.name + " holds grain id " + std::to_string(id) +
                       " beyond /grains/diameter (" + std::to_string(diameters_.size()) + " grains)");
