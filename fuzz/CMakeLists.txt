@@ -47,7 +47,9 @@ list(REMOVE_ITEM HOPPERFLOW_FUZZ_ANALYZE_SOURCES ${HOPPERFLOW_FUZZ_ANALYSIS_SOUR
   ${CMAKE_SOURCE_DIR}/analysis/src/analyze_command.cpp ${CMAKE_SOURCE_DIR}/analysis/src/in_situ_sampler.cpp
   ${CMAKE_SOURCE_DIR}/analysis/src/json_read.cpp ${CMAKE_SOURCE_DIR}/analysis/src/sweep_results.cpp
   ${CMAKE_SOURCE_DIR}/analysis/src/study_table.cpp)
-add_library(hopperflow_fuzz_analyze STATIC ${HOPPERFLOW_FUZZ_ANALYZE_SOURCES} ${HOPPERFLOW_VERSION_CPP})
+# The run's own writer of /eulerian, so that the target's records are the run's.
+add_library(hopperflow_fuzz_analyze STATIC ${HOPPERFLOW_FUZZ_ANALYZE_SOURCES} ${HOPPERFLOW_VERSION_CPP}
+  ${CMAKE_SOURCE_DIR}/src/io/series_group.cpp ${CMAKE_SOURCE_DIR}/src/io/config_attributes.cpp)
 add_dependencies(hopperflow_fuzz_analyze hopperflow_version)
 target_link_libraries(hopperflow_fuzz_analyze PUBLIC hopperflow_fuzz_analysis)
 target_compile_options(hopperflow_fuzz_analyze PRIVATE -Wno-pass-failed)

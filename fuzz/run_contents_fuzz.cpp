@@ -1,8 +1,10 @@
 // The whole of `hopperflow analyze` on run files that are sound HDF5 with arbitrary contents:
 // the bytes choose a /config (hopper, window, interval: numbers in and out of range, NaN, Inf or
 // text), grains, frames (times in and out of order, ids missing, repeated or beyond /grains,
-// positions and velocities anywhere) and a discharge record, SyntheticRunWriter writes them by
-// the contract, and analyze_run runs every pass on them with a coarse grid; then the summary
+// positions and velocities anywhere), a discharge record and, or not, an in-situ record (/eulerian,
+// through the run's own SeriesGroup and layout: rows on or off the time grid, values odd or not,
+// an axis that is not the one its settings give). SyntheticRunWriter writes them by the contract,
+// and analyze_run runs every pass on them with a coarse grid; then the summary
 // and the findings table are written. run_file's raw-byte mutations mostly break the HDF5
 // structure and stop in HDF5 or at a checksum; this target reaches the analysis' own checks
 // and arithmetic. FileError and std::invalid_argument are the documented refusals.
@@ -20,8 +22,10 @@
 
 #include "analysis_output.hpp"
 #include "analyzer.hpp"
+#include "eulerian_layout.hpp"
 #include "core/log.hpp"
 #include "findings_table.hpp"
+#include "io/io_error.hpp"
 #include "fuzz_input.hpp"
 #include "synthetic_run.hpp"
 
@@ -54,7 +58,51 @@ void put(FuzzedDataProvider& in, std::map<std::string, std::string>& config, con
   }
 }
 
-void write_run(FuzzedDataProvider& in, const std::string& path) {
+// A value of the in-situ record's field `name` at height z, time t, from the flow.
+double field_value(const std::string& name, const an::PeriodicFlow& flow, double z, double t) {
+  if (name.ends_with("/speed")) return flow.speed(z, t);
+  if (name.ends_with("/vertical_velocity")) return -flow.speed(z, t);
+  if (name.ends_with("/coordination")) return flow.coordination(z, t);
+  if (name.ends_with("/solid_fraction")) return 0.6;
+  return 0;  // radial velocity
+}
+
+// The in-situ record as the run writes it, sampled with `settings` so that the analysis takes it.
+void write_eulerian(FuzzedDataProvider& in, const an::SyntheticRunWriter& w, const std::string& path,
+                    const an::HopperGeometry& hopper, const an::AnalysisSettings& settings, double t0,
+                    double interval, const an::PeriodicFlow& flow) {
+  const an::EulerianPoints points(hopper, settings, in.ConsumeFloatingPointInRange<double>(-2, hopper.height + 2));
+  hf::SeriesLayout layout = an::eulerian_layout(points, settings);
+  std::vector<double>& axis_z = layout.constants["axis_z"];
+  if (in.ConsumeIntegralInRange<int>(0, 7) == 7 && !axis_z.empty()) axis_z.back() = pick(in, -50, 50);
+  if (in.ConsumeIntegralInRange<int>(0, 15) == 15) layout.attributes["half_planes"] = in.ConsumeRandomLengthString(6);
+  hf::SeriesGroup record = hf::SeriesGroup::create(w.file(), layout, path);
+  std::vector<std::vector<float>> values(layout.fields.size());
+  std::vector<const float*> rows(layout.fields.size());
+  for (int r = in.ConsumeIntegralInRange<int>(0, 24), k = 0; k < r; ++k) {
+    const double time = in.ConsumeIntegralInRange<int>(0, 15) == 15 ? pick(in, -1, 5) : t0 + k * interval;
+    for (std::size_t f = 0; f < layout.fields.size(); ++f) {
+      const auto& [name, shape] = layout.fields[f];
+      std::vector<float>& v = values[f];
+      if (shape.empty()) {
+        v.assign(1, static_cast<float>(hopper.height));  // the free surface
+      } else if (shape.size() == 1) {
+        v.resize(shape[0]);
+        for (std::size_t i = 0; i < v.size(); ++i) v[i] = static_cast<float>(field_value(name, flow, points.axis_z[i], time));
+      } else {
+        v.resize(shape[0] * shape[1]);
+        for (std::size_t i = 0; i < v.size(); ++i)
+          v[i] = static_cast<float>(field_value(name, flow, points.grid.z[i % shape[1]], time));
+      }
+      for (int odd = std::max(0, in.ConsumeIntegralInRange<int>(-24, 2)); odd > 0 && !v.empty(); --odd)
+        v[in.ConsumeIntegralInRange<std::size_t>(0, v.size() - 1)] = static_cast<float>(pick(in, -50, 50));
+      rows[f] = v.data();
+    }
+    record.append(time, rows);
+  }
+}
+
+void write_run(FuzzedDataProvider& in, const std::string& path, const an::AnalysisSettings& settings) {
   an::HopperGeometry hopper;
   hopper.outlet_diameter = in.ConsumeFloatingPointInRange<double>(2, 12);
   hopper.angle_deg = in.ConsumeFloatingPointInRange<double>(45, 90);
@@ -63,6 +111,7 @@ void write_run(FuzzedDataProvider& in, const std::string& path) {
   const double interval = in.ConsumeFloatingPointInRange<double>(0.002, 0.1);
   const int frames = in.ConsumeIntegralInRange<int>(0, 16);
   auto config = an::synthetic_config(hopper, t0, t0 + (frames - 1) * interval, interval);
+  const an::HopperGeometry recorded = an::HopperGeometry::from_config(config);  // as the analysis will read it
   if (in.ConsumeBool()) {
     put(in, config, "hopper.outlet_diameter", 0, 20);
     put(in, config, "hopper.angle", 0, 120);
@@ -139,6 +188,7 @@ void write_run(FuzzedDataProvider& in, const std::string& path) {
     }
     w.write_frame(time, id, position, velocity, coordination);
   }
+  if (in.ConsumeBool()) write_eulerian(in, w, path, recorded, settings, t0, interval, flow);
 }
 
 // HOPPERFLOW_FUZZ_SHOW_REFUSALS=1: how far each input got ("analysed", or the refusal) on
@@ -160,11 +210,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FuzzedDataProvider in(data, size);
   const std::string run = hf::fuzz::scratch_dir() + "/run.h5";
   std::remove(run.c_str());
-  try {
-    write_run(in, run);
-  } catch (const an::FileError&) {
-    return 0;  // a file the writer could not make (not what is under test)
-  }
   an::AnalysisSettings s;
   // Coarse, so that an input takes tens of milliseconds under the sanitizers: every pass still runs.
   s.half_planes = 2;
@@ -174,7 +219,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   s.stack_periods = 2;
   s.probe_z = in.ConsumeIntegralInRange<int>(0, 7) == 7 ? pick(in, -2, 40) : in.ConsumeFloatingPointInRange<double>(0.5, 20);
   if (in.ConsumeBool()) s.probe_below_surface = in.ConsumeFloatingPointInRange<double>(0, 12);
-  s.source = in.ConsumeBool() ? "frames" : "auto";
+  const char* sources[] = {"auto", "frames", "eulerian"};
+  s.source = sources[in.ConsumeIntegralInRange<int>(0, 2)];
+  try {
+    write_run(in, run, s);
+  } catch (const an::FileError&) {
+    return 0;  // a file the writer could not make (not what is under test)
+  } catch (const hf::IoError&) {
+    return 0;
+  }
   try {
     const an::AnalysisResult result = an::analyze_run(run, s);
     an::write_summary_json(result, hf::fuzz::scratch_dir() + "/summary.json");

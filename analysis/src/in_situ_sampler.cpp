@@ -5,10 +5,9 @@
 #include <limits>
 #include <optional>
 
-#include "core/version.hpp"
+#include "eulerian_layout.hpp"
 #include "eulerian_points.hpp"
 #include "hopper_geometry.hpp"
-#include "sampling_settings.hpp"
 
 namespace hf::analysis {
 namespace {
@@ -55,7 +54,7 @@ class InSituSampler final : public ScheduledObserver<WindowSchedule> {
   void observe(std::uint64_t step, const Simulation& sim) override {
     frame_of(sim.grains(), sim.coordination(), single_, static_cast<double>(step) * dt_, frame_);
     if (!points_) points_.emplace(hopper_, settings_, axis_top(frame_, hopper_, settings_));
-    if (!writer_.has_series(kEulerianGroup)) writer_.create_series(layout());
+    if (!writer_.has_series(kEulerianGroup)) writer_.create_series(eulerian_layout(*points_, settings_));
     sample_frame(sampler_, frame_, *points_, settings_, fields_);
     std::vector<const float*> rows{&fields_.surface};
     for (const auto& a : fields_.axis) rows.push_back(a.data());
@@ -64,28 +63,6 @@ class InSituSampler final : public ScheduledObserver<WindowSchedule> {
   }
 
  private:
-  // Field order: surface, the axis quantities, the half-plane quantities (as observe's rows).
-  SeriesLayout layout() const {
-    const EulerianPoints& p = *points_;
-    SeriesLayout l;
-    l.group = kEulerianGroup;
-    l.attributes = sampling_settings_record(settings_);
-    l.attributes["grid_spacing_used"] = settings_text(p.grid.spacing);
-    l.attributes["precision"] = "float32";
-    l.attributes["version"] = version();
-    l.constants["axis_z"] = p.axis_z;
-    l.constants["grid/r"] = p.grid.r;
-    l.constants["grid/z"] = p.grid.z;
-    l.constants["grid/ir"] = std::vector<double>(p.grid.ir.begin(), p.grid.ir.end());
-    l.constants["grid/iz"] = std::vector<double>(p.grid.iz.begin(), p.grid.iz.end());
-    l.constants["grid/theta"] = p.grid.theta;
-    l.fields.push_back({"surface", {}});
-    for (int q = 0; q < kAxisQuantities; ++q) l.fields.push_back({std::string("axis/") + kAxisNames[q], {p.n_z()}});
-    for (int q = 0; q < kPlaneQuantities; ++q)
-      l.fields.push_back({std::string("halfplane/") + kPlaneNames[q], {p.n_planes(), p.n_points()}});
-    return l;
-  }
-
   RunFileWriter& writer_;
   double dt_;
   bool single_;

@@ -31,6 +31,9 @@ class SyntheticRunWriter {
   void write_frame(double time, const std::vector<std::uint32_t>& id, const std::vector<double>& position,
                    const std::vector<double>& velocity, const std::vector<std::uint16_t>& coordination);
   std::size_t frames_written() const { return frames_; }
+  // The open file, for groups this writer does not make itself (an in-situ record, through the
+  // run's own SeriesGroup).
+  hid_t file() const { return file_; }
 
  private:
   H5Id file_;
