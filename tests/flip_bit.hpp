@@ -27,7 +27,8 @@ inline void flip_a_bit_of_text(const std::string& path, const std::string& text,
   flip_a_bit_at(path, at + byte);
 }
 
-inline void flip_a_bit_of_dataset(const std::string& path, const std::string& dataset, std::size_t byte = 3) {
+inline void flip_a_bit_of_dataset(const std::string& path, const std::string& dataset, std::size_t byte = 3,
+                                  char mask = 0x10) {
   haddr_t at = HADDR_UNDEF;
   {
     const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -39,7 +40,7 @@ inline void flip_a_bit_of_dataset(const std::string& path, const std::string& da
     H5Fclose(f);
   }
   ASSERT_NE(at, HADDR_UNDEF) << path << ": " << dataset << " has no contiguous storage";
-  flip_a_bit_at(path, at + byte);
+  flip_a_bit_at(path, at + byte, mask);
 }
 
 // The same in the stored chunk at `coord` of a one-dimensional chunked dataset.

@@ -10,8 +10,10 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -134,6 +136,47 @@ TEST(RunFileChecksum, AFlippedBitInARowOfTheInSituRecordItsChecksumOrItsAttribut
                                    "checksum after all read attempts)): the file is damaged"),
             std::string::npos)
       << message;
+}
+
+// The record's points (/eulerian/axis_z, grid/...) carry no checksum: the reader rebuilds them
+// from the settings, the hopper and the axis' top, and compares. A top the run cannot have chosen
+// is refused before it sizes anything (found by fuzz/run_contents_fuzz.cpp: an infinite top was
+// cast to a count).
+TEST(RunFileChecksum, AnInSituAxisWhoseTopIsOutsideTheHopperIsRefusedNamingTheDataset) {
+  TempDir dir("run_checksum_axis");
+  const std::string run_h5 = run_tiny_hopper(dir, "eulerian", "eulerian = on\n");
+  ASSERT_EQ(refusal(run_h5), "") << "the sound file";
+  std::size_t last = 0;
+  {
+    const analysis::H5Id f = analysis::open_file_read(run_h5);
+    const std::vector<double> axis_z = analysis::read_doubles(f, "/eulerian/axis_z");
+    ASSERT_GE(axis_z.size(), 2u);
+    ASSERT_GT(axis_z.back(), 2.0) << "so that the flips below multiply it";
+    last = axis_z.size() - 1;
+  }
+  const std::string expected = ": /eulerian/axis_z is damaged: its last point z = ";
+  // One bit of the top byte (sign and exponent): x 2^32 (a count a long holds, and far more
+  // memory than the machine has), x 2^512 (beyond a long), the sign.
+  for (const char mask : {'\x02', '\x20', '\x80'}) {
+    std::string damaged;
+    const std::string message = refusal_of_a_copy(run_h5, [&](const std::string& copy) {
+      damaged = copy;
+      flip_a_bit_of_dataset(copy, "/eulerian/axis_z", 8 * last + 7, mask);
+    });
+    EXPECT_EQ(message.find(damaged + expected), 0u) << "mask " << int(mask) << ": " << message;
+  }
+  for (const double top : {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+    const std::string message = refusal_of_a_copy(run_h5, [&](const std::string& copy) {
+      const analysis::H5Id f(H5Fopen(copy.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, copy);
+      const analysis::H5Id d(H5Dopen2(f, "/eulerian/axis_z", H5P_DEFAULT), H5Dclose, "axis_z");
+      std::vector<double> axis_z = analysis::read_doubles(f, "/eulerian/axis_z");
+      axis_z.back() = top;
+      ASSERT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, axis_z.data()), 0);
+    });
+    EXPECT_NE(message.find(expected + (std::isnan(top) ? "nan" : "inf") + " D is outside the hopper's [0, "),
+              std::string::npos)
+        << message;
+  }
 }
 
 TEST(RunFileChecksum, AFlippedBitInARecordOfTheDischargeOrInItsChecksumIsRefused) {

@@ -4,9 +4,10 @@
 #include <map>
 #include <sstream>
 
+#include "core/printable_text.hpp"
 #include "io/run_file_checksums.hpp"
 
-#include "in_situ_sampler.hpp"
+#include "eulerian_layout.hpp"
 #include "sampling_settings.hpp"
 
 namespace hf::analysis {
@@ -35,7 +36,7 @@ EulerianSeries read_eulerian_record(const RunFile& run, const HopperGeometry& ho
     if (it == recorded.end()) throw FileError(run.path() + ": " + g + " lacks the attribute '" + key + "'");
     if (it->second != wanted)
       throw std::invalid_argument(kOptionOf.at(key) + " = " + wanted + ": the run's in-situ record " + g +
-                                  " was sampled with " + it->second + "; accepted: " + it->second +
+                                  " was sampled with " + printable(it->second) + "; accepted: " + printable(it->second) +
                                   ", or --source frames on a run with frames in the window");
   }
   const std::vector<double> time = read_doubles(group, "time");
@@ -49,6 +50,12 @@ EulerianSeries read_eulerian_record(const RunFile& run, const HopperGeometry& ho
   for (int q = 0; q < kPlaneQuantities; ++q) plane[q] = read_doubles(group, std::string("halfplane/") + kPlaneNames[q]);
 
   const std::vector<double> axis_z = read_doubles(group, "axis_z");
+  // The record's points are rebuilt from the axis' top and compared below; a top that is not
+  // one the run can have chosen (the sampler's is at most the hopper's height) would size the
+  // rebuilt axis from damaged bits.
+  if (!axis_z.empty() && !(axis_z.back() >= 0 && axis_z.back() <= hopper.height))
+    throw FileError(run.path() + ": " + g + "/axis_z is damaged: its last point z = " + settings_text(axis_z.back()) +
+                    " D is outside the hopper's [0, " + settings_text(hopper.height) + "] D");
   const EulerianPoints points(hopper, settings, axis_z.empty() ? 0.0 : axis_z.back());
   if (points.axis_z != axis_z || points.grid.r != read_doubles(group, "grid/r"))
     throw FileError(run.path() + ": " + g + ": its grid is not the one its settings and the hopper give");

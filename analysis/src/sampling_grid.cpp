@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 namespace hf::analysis {
 
@@ -56,6 +57,11 @@ HalfPlaneGrid make_half_plane_grid(const HopperGeometry& hopper, int n_planes, d
 
 std::vector<double> make_axis_grid(double z_top, double spacing) {
   if (!(spacing > 0)) throw std::invalid_argument("axis grid: spacing must be > 0");
+  // A cap, so that a count beyond what a long holds is refused rather than cast.
+  constexpr double kMaxPoints = 1e7;
+  if (!(std::abs(z_top / spacing) < kMaxPoints))
+    throw std::invalid_argument("axis grid: top " + std::to_string(z_top) + " D at spacing " + std::to_string(spacing) +
+                                " D: more than 1e7 points");
   std::vector<double> z;
   const auto n = static_cast<long>(std::floor(z_top / spacing + 1e-9));
   for (long k = 0; k <= n; ++k) z.push_back(k * spacing);
