@@ -70,6 +70,16 @@ TEST(AnalysisRunFile, BadHopperKeyIsNamedWithValueAndRange) {
   }
   cfg.erase("hopper.angle");
   EXPECT_THROW(HopperGeometry::from_config(cfg), std::invalid_argument);
+  // A number followed by bytes is not a number; the bytes of a damaged or foreign file are quoted
+  // as a terminal can show them (fuzz/run_contents_fuzz.cpp's refusals printed them raw).
+  cfg["hopper.angle"] = std::string("9\x01\xff", 3);
+  try {
+    HopperGeometry::from_config(cfg);
+    FAIL() << "binary angle accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("/config hopper.angle = '9\\x01\\xff': accepted range"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(AnalysisRunFile, DischargeDatasetsOfDifferentLengthsAreCutToTheCommonPrefix) {

@@ -4,6 +4,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/printable_text.hpp"
+
 namespace hf::analysis {
 
 double HopperGeometry::wall_radius(double z) const {
@@ -23,12 +25,14 @@ double number(const std::map<std::string, std::string>& config, const std::strin
   if (it == config.end()) throw std::invalid_argument("/config has no attribute '" + key + "'");
   double v = NAN;
   try {
-    v = std::stod(it->second);
+    std::size_t used = 0;
+    v = std::stod(it->second, &used);
+    if (it->second.find_first_not_of(" \t", used) != std::string::npos) v = NAN;  // "9 D", "9\x01": not a number
   } catch (const std::exception&) {
   }
   const bool ok = std::isfinite(v) && v > lo && (hi_closed ? v <= hi : v < hi);
   if (!ok) {
-    throw std::invalid_argument("/config " + key + " = '" + it->second + "': accepted range (" + std::to_string(lo) +
+    throw std::invalid_argument("/config " + key + " = '" + printable(it->second) + "': accepted range (" + std::to_string(lo) +
                                 ", " + std::to_string(hi) + (hi_closed ? "]" : ")"));
   }
   return v;

@@ -5,6 +5,7 @@
 
 #include "core/log.hpp"
 #include "core/number_text.hpp"
+#include "core/printable_text.hpp"
 #include "io/run_file_checksums.hpp"
 
 namespace hf::analysis {
@@ -54,7 +55,7 @@ double RunFile::config_real(const std::string& key) const {
     if (text.find_first_not_of(" \t", used) != std::string::npos) throw std::invalid_argument(text);
     return v;
   } catch (const std::exception&) {
-    throw FileError(path_ + ": /config attribute '" + key + "' = '" + text + "' is not a number");
+    throw FileError(path_ + ": /config attribute '" + key + "' = '" + printable(text) + "' is not a number");
   }
 }
 
