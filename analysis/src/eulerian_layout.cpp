@@ -25,4 +25,6 @@ SeriesLayout eulerian_layout(const EulerianPoints& p, const AnalysisSettings& se
   return l;
 }
 
+double recorded_axis_top(const std::vector<double>& axis_z) { return axis_z.empty() ? -1.0 : axis_z.back(); }
+
 }  // namespace hf::analysis

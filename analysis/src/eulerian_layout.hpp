@@ -21,4 +21,9 @@ inline constexpr const char* kEulerianGroup = "/eulerian";
 
 SeriesLayout eulerian_layout(const EulerianPoints& points, const AnalysisSettings& settings);
 
+// The top a recorded axis (/eulerian/axis_z) was made from, for rebuilding its points: its last
+// point, and for an empty axis (its first sample's free surface was below the outlet) a top
+// below 0, which makes the same empty axis.
+double recorded_axis_top(const std::vector<double>& axis_z);
+
 }  // namespace hf::analysis

@@ -56,7 +56,7 @@ EulerianSeries read_eulerian_record(const RunFile& run, const HopperGeometry& ho
   if (!axis_z.empty() && !(axis_z.back() >= 0 && axis_z.back() <= hopper.height))
     throw FileError(run.path() + ": " + g + "/axis_z is damaged: its last point z = " + settings_text(axis_z.back()) +
                     " D is outside the hopper's [0, " + settings_text(hopper.height) + "] D");
-  const EulerianPoints points(hopper, settings, axis_z.empty() ? 0.0 : axis_z.back());
+  const EulerianPoints points(hopper, settings, recorded_axis_top(axis_z));
   if (points.axis_z != axis_z || points.grid.r != read_doubles(group, "grid/r"))
     throw FileError(run.path() + ": " + g + ": its grid is not the one its settings and the hopper give");
   const std::size_t n_z = points.n_z(), per = points.n_planes() * points.n_points();

@@ -49,7 +49,7 @@ class InSituSampler final : public ScheduledObserver<WindowSchedule> {
         sampler_(settings_.sampler) {
     // A resumed run keeps the axis of its first sample (the free surface then set its top).
     if (ctx.resumed && writer_.has_series(kEulerianGroup))
-      points_.emplace(hopper_, settings_, writer_.series_constant(kEulerianGroup, "axis_z").back());
+      points_.emplace(hopper_, settings_, recorded_axis_top(writer_.series_constant(kEulerianGroup, "axis_z")));
   }
   void observe(std::uint64_t step, const Simulation& sim) override {
     frame_of(sim.grains(), sim.coordination(), single_, static_cast<double>(step) * dt_, frame_);
