@@ -67,15 +67,17 @@ double field_value(const std::string& name, const an::PeriodicFlow& flow, double
   return 0;  // radial velocity
 }
 
-// The in-situ record as the run writes it, sampled with `settings` so that the analysis takes it.
+// The in-situ record as the run writes it, sampled with `settings` so that the analysis takes it,
+// from a top the sampler can choose; odd rows, values, axis top or sampling attribute as the
+// input puts them.
 void write_eulerian(FuzzedDataProvider& in, const an::SyntheticRunWriter& w, const std::string& path,
                     const an::HopperGeometry& hopper, const an::AnalysisSettings& settings, double t0,
                     double interval, const an::PeriodicFlow& flow) {
-  const an::EulerianPoints points(hopper, settings, in.ConsumeFloatingPointInRange<double>(-2, hopper.height + 2));
+  const an::EulerianPoints points(hopper, settings, in.ConsumeFloatingPointInRange<double>(0, hopper.height));
   hf::SeriesLayout layout = an::eulerian_layout(points, settings);
   std::vector<double>& axis_z = layout.constants["axis_z"];
   if (in.ConsumeIntegralInRange<int>(0, 7) == 7 && !axis_z.empty()) axis_z.back() = pick(in, -50, 50);
-  if (in.ConsumeIntegralInRange<int>(0, 15) == 15) layout.attributes["half_planes"] = in.ConsumeRandomLengthString(6);
+  if (in.ConsumeIntegralInRange<int>(0, 15) == 15) layout.attributes["half_planes"] = std::to_string(in.ConsumeIntegral<int>());
   hf::SeriesGroup record = hf::SeriesGroup::create(w.file(), layout, path);
   std::vector<std::vector<float>> values(layout.fields.size());
   std::vector<const float*> rows(layout.fields.size());
@@ -223,9 +225,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   s.source = sources[in.ConsumeIntegralInRange<int>(0, 2)];
   try {
     write_run(in, run, s);
-  } catch (const an::FileError&) {
-    return 0;  // a file the writer could not make (not what is under test)
-  } catch (const hf::IoError&) {
+  } catch (const an::FileError& e) {  // a file the writer could not make (not what is under test)
+    show(std::string("not written: ") + e.what());
+    return 0;
+  } catch (const hf::IoError& e) {
+    show(std::string("not written: ") + e.what());
     return 0;
   }
   try {

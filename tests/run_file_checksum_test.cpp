@@ -139,9 +139,9 @@ TEST(RunFileChecksum, AFlippedBitInARowOfTheInSituRecordItsChecksumOrItsAttribut
 }
 
 // The record's points (/eulerian/axis_z, grid/...) carry no checksum: the reader rebuilds them
-// from the settings, the hopper and the axis' top, and compares. A top the run cannot have chosen
-// is refused before it sizes anything (found by fuzz/run_contents_fuzz.cpp: an infinite top was
-// cast to a count).
+// from the settings, the hopper and the axis' last point, and compares. A last point the run
+// cannot have written is refused before it sizes anything (found by fuzz/run_contents_fuzz.cpp:
+// an infinite one was cast to a count).
 TEST(RunFileChecksum, AnInSituAxisWhoseTopIsOutsideTheHopperIsRefusedNamingTheDataset) {
   TempDir dir("run_checksum_axis");
   const std::string run_h5 = run_tiny_hopper(dir, "eulerian", "eulerian = on\n");
@@ -173,7 +173,7 @@ TEST(RunFileChecksum, AnInSituAxisWhoseTopIsOutsideTheHopperIsRefusedNamingTheDa
       axis_z.back() = top;
       ASSERT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, axis_z.data()), 0);
     });
-    EXPECT_NE(message.find(expected + (std::isnan(top) ? "nan" : "inf") + " D is outside the hopper's [0, "),
+    EXPECT_NE(message.find(expected + (std::isnan(top) ? "nan" : "inf") + " D is not on the hopper's axis [0, "),
               std::string::npos)
         << message;
   }

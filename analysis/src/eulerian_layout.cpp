@@ -25,6 +25,4 @@ SeriesLayout eulerian_layout(const EulerianPoints& p, const AnalysisSettings& se
   return l;
 }
 
-double recorded_axis_top(const std::vector<double>& axis_z) { return axis_z.empty() ? -1.0 : axis_z.back(); }
-
 }  // namespace hf::analysis

@@ -32,7 +32,11 @@ double free_surface_height(const Frame& frame, double radius) {
 
 double axis_top(const Frame& first, const HopperGeometry& hopper, const AnalysisSettings& settings) {
   const double z_top = free_surface_height(first, settings.sampler.mls.radius);
-  return std::isfinite(z_top) && z_top <= hopper.height ? z_top : hopper.height;
+  return std::isfinite(z_top) && z_top <= hopper.height ? std::max(z_top, 0.0) : hopper.height;
+}
+
+bool possible_axis_end(double z, const HopperGeometry& hopper, const AnalysisSettings& settings) {
+  return z >= 0 && z <= hopper.height + settings.axis_spacing;
 }
 
 void FrameFields::resize(const EulerianPoints& points) {

@@ -31,8 +31,13 @@ struct EulerianPoints {
 // The free surface near the axis: the highest grain in contact (coordination >= 1) within
 // `radius` of the axis; grains in free flight do not count. NaN when there is none.
 double free_surface_height(const Frame& frame, double radius);
-// The top of the axis grid for a window whose first sample is `first`.
+// The top of the axis grid for a window whose first sample is `first`: the free surface near the
+// axis, kept within [0, H] so that the axis has a point (H when there is no surface).
 double axis_top(const Frame& first, const HopperGeometry& hopper, const AnalysisSettings& settings);
+// Whether `z` can be the last point of an axis the sampler made: in [0, H] up to the grid's
+// rounding (n * spacing can pass H by an ulp), so one spacing more. A recorded axis' points
+// carry no checksum; the reader rebuilds them from this point and compares.
+bool possible_axis_end(double z, const HopperGeometry& hopper, const AnalysisSettings& settings);
 
 // One sample of the fields at every point. Recorded in single precision, whether computed from
 // a run's frames or during the run (in-situ): both give the same bits, and the values are

@@ -50,13 +50,13 @@ EulerianSeries read_eulerian_record(const RunFile& run, const HopperGeometry& ho
   for (int q = 0; q < kPlaneQuantities; ++q) plane[q] = read_doubles(group, std::string("halfplane/") + kPlaneNames[q]);
 
   const std::vector<double> axis_z = read_doubles(group, "axis_z");
-  // The record's points are rebuilt from the axis' top and compared below; a top that is not
-  // one the run can have chosen (the sampler's is at most the hopper's height) would size the
-  // rebuilt axis from damaged bits.
-  if (!axis_z.empty() && !(axis_z.back() >= 0 && axis_z.back() <= hopper.height))
-    throw FileError(run.path() + ": " + g + "/axis_z is damaged: its last point z = " + settings_text(axis_z.back()) +
-                    " D is outside the hopper's [0, " + settings_text(hopper.height) + "] D");
-  const EulerianPoints points(hopper, settings, recorded_axis_top(axis_z));
+  // Checked before the points are rebuilt from it: damaged bits would size the rebuilt axis.
+  if (axis_z.empty() || !possible_axis_end(axis_z.back(), hopper, settings))
+    throw FileError(run.path() + ": " + g + "/axis_z is damaged: " +
+                    (axis_z.empty() ? std::string("it holds no point")
+                                    : "its last point z = " + settings_text(axis_z.back()) +
+                                          " D is not on the hopper's axis [0, " + settings_text(hopper.height) + "] D"));
+  const EulerianPoints points(hopper, settings, axis_z.back());
   if (points.axis_z != axis_z || points.grid.r != read_doubles(group, "grid/r"))
     throw FileError(run.path() + ": " + g + ": its grid is not the one its settings and the hopper give");
   const std::size_t n_z = points.n_z(), per = points.n_planes() * points.n_points();

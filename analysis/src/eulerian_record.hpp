@@ -6,7 +6,7 @@
 
 namespace hf::analysis {
 
-// The run's in-situ Eulerian record (/eulerian, in_situ_sampler.hpp), if it has one.
+// The run's in-situ Eulerian record (/eulerian, eulerian_layout.hpp), if it has one.
 bool has_eulerian_record(const RunFile& run);
 
 // Its samples with time in [start, end] (1e-9 tolerance), as the frame pass would give them.

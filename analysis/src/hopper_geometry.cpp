@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/number_text.hpp"
 #include "core/printable_text.hpp"
 
 namespace hf::analysis {
@@ -23,13 +24,7 @@ double number(const std::map<std::string, std::string>& config, const std::strin
               bool hi_closed) {
   auto it = config.find(key);
   if (it == config.end()) throw std::invalid_argument("/config has no attribute '" + key + "'");
-  double v = NAN;
-  try {
-    std::size_t used = 0;
-    v = std::stod(it->second, &used);
-    if (it->second.find_first_not_of(" \t", used) != std::string::npos) v = NAN;  // "9 D", "9\x01": not a number
-  } catch (const std::exception&) {
-  }
+  const double v = whole_number(it->second);
   const bool ok = std::isfinite(v) && v > lo && (hi_closed ? v <= hi : v < hi);
   if (!ok) {
     throw std::invalid_argument("/config " + key + " = '" + printable(it->second) + "': accepted range (" + std::to_string(lo) +
@@ -43,7 +38,7 @@ HopperGeometry HopperGeometry::from_config(const std::map<std::string, std::stri
   // The grid and the wall radius come from the analytic cone's keys, which a mesh run ignores:
   // analysing it against them would be silently wrong.
   if (auto m = config.find("hopper.mesh"); m != config.end() && !m->second.empty())
-    throw std::invalid_argument("/config hopper.mesh = '" + m->second +
+    throw std::invalid_argument("/config hopper.mesh = '" + printable(m->second) +
                                 "': the analysis supports the analytic cone only (hopper.mesh empty)");
   HopperGeometry g;
   g.outlet_diameter = number(config, "hopper.outlet_diameter", 0, 1e6, false);

@@ -8,6 +8,7 @@
 #include "eulerian_layout.hpp"
 #include "eulerian_points.hpp"
 #include "hopper_geometry.hpp"
+#include "io/io_error.hpp"
 
 namespace hf::analysis {
 namespace {
@@ -48,8 +49,11 @@ class InSituSampler final : public ScheduledObserver<WindowSchedule> {
         settings_(in_situ_settings()),
         sampler_(settings_.sampler) {
     // A resumed run keeps the axis of its first sample (the free surface then set its top).
-    if (ctx.resumed && writer_.has_series(kEulerianGroup))
-      points_.emplace(hopper_, settings_, recorded_axis_top(writer_.series_constant(kEulerianGroup, "axis_z")));
+    if (ctx.resumed && writer_.has_series(kEulerianGroup)) {
+      const std::vector<double> axis_z = writer_.series_constant(kEulerianGroup, "axis_z");
+      if (axis_z.empty()) throw IoError(writer_.path() + ": /eulerian/axis_z holds no point: the record is damaged");
+      points_.emplace(hopper_, settings_, axis_z.back());
+    }
   }
   void observe(std::uint64_t step, const Simulation& sim) override {
     frame_of(sim.grains(), sim.coordination(), single_, static_cast<double>(step) * dt_, frame_);

@@ -49,14 +49,9 @@ const std::string& RunFile::config_text(const std::string& key) const {
 
 double RunFile::config_real(const std::string& key) const {
   const std::string& text = config_text(key);
-  try {
-    size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (text.find_first_not_of(" \t", used) != std::string::npos) throw std::invalid_argument(text);
-    return v;
-  } catch (const std::exception&) {
-    throw FileError(path_ + ": /config attribute '" + key + "' = '" + printable(text) + "' is not a number");
-  }
+  const double v = whole_number(text);
+  if (std::isnan(v)) throw FileError(path_ + ": /config attribute '" + key + "' = '" + printable(text) + "' is not a number");
+  return v;
 }
 
 double RunFile::config_real(const std::string& key, double fallback) const {

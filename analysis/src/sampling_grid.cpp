@@ -1,9 +1,9 @@
 #include "sampling_grid.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
-#include <string>
 
 namespace hf::analysis {
 
@@ -57,11 +57,13 @@ HalfPlaneGrid make_half_plane_grid(const HopperGeometry& hopper, int n_planes, d
 
 std::vector<double> make_axis_grid(double z_top, double spacing) {
   if (!(spacing > 0)) throw std::invalid_argument("axis grid: spacing must be > 0");
+  if (z_top < 0) return {};
   // A cap, so that a count beyond what a long holds is refused rather than cast.
-  constexpr double kMaxPoints = 1e7;
-  if (!(std::abs(z_top / spacing) < kMaxPoints))
-    throw std::invalid_argument("axis grid: top " + std::to_string(z_top) + " D at spacing " + std::to_string(spacing) +
-                                " D: more than 1e7 points");
+  if (!(z_top / spacing < 1e7)) {
+    char b[120];
+    std::snprintf(b, sizeof b, "axis grid: top %g D at spacing %g D: more than 1e7 points", z_top, spacing);
+    throw std::invalid_argument(b);
+  }
   std::vector<double> z;
   const auto n = static_cast<long>(std::floor(z_top / spacing + 1e-9));
   for (long k = 0; k <= n; ++k) z.push_back(k * spacing);
