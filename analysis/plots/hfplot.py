@@ -115,3 +115,10 @@ def finite_range(a, lo=1, hi=99):
     if a.size == 0:
         return None, None
     return np.percentile(a, lo), np.percentile(a, hi)
+
+
+def log_scale_fits(x):
+    """A varied value spanning more than a decade (k_n: 2.5e4..1.6e6) reads on a log axis, else crowds."""
+    x = np.asarray(x, dtype=float)
+    x = x[np.isfinite(x)]
+    return x.size > 1 and x.min() > 0 and x.max() / x.min() > 10

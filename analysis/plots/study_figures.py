@@ -24,7 +24,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import numpy as np  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
-from hfplot import save  # noqa: E402
+from hfplot import log_scale_fits, save  # noqa: E402
 
 REQUIRED = ("series", "key", "value", "regime", "max_autocorrelation_velocity", "band_velocity",
             "period_velocity", "peak_lag_velocity")
@@ -85,11 +85,6 @@ def read_fit(path):
             if fit.get(k) is None:
                 refuse(f"{path}: a fitted period_fit.json without '{k}'")
     return fit
-
-
-def log_scale_fits(x):
-    x = x[np.isfinite(x)]
-    return x.size > 1 and x.min() > 0 and x.max() / x.min() > 10
 
 
 def regime_figure(name, key, points, out):

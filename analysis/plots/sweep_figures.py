@@ -7,7 +7,8 @@ usage: /usr/bin/python3 analysis/plots/sweep_figures.py SUMMARY_JSON... --param 
 Four-panel plot against the varied parameter (its value is read from each summary's copied run
 config, key `section.key`): discharge rate; velocity mean +- std and COV at the probe; coordination
 mean +- std and COV at the probe; maximum autocorrelation of velocity and the period where it occurs
-(hollow: the dominant peak's lag of a run whose status is not "periodic").
+(hollow: the dominant peak's lag of a run whose status is not "periodic"). A varied value spanning
+more than a decade is drawn on a log axis.
 Also the axial COV profiles of velocity and coordination of all runs on one plot: from the
 analysis.h5 files given with --analysis, else from each run's analysis.h5 beside its summary.json,
 else from the profiles its summary.json keeps (`axis_cov_profiles`, every ~0.1 D; a study commits
@@ -21,7 +22,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import numpy as np  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
-from hfplot import Analysis, load_summary, save  # noqa: E402
+from hfplot import Analysis, load_summary, log_scale_fits, save  # noqa: E402
 
 
 def value(summary, key):
@@ -82,6 +83,8 @@ def four_panels(runs, param, out):
     ax.set_title("periodicity of velocity at the probe", fontsize=9)
     for a in axes[1]:
         a.set_xlabel(param)
+    if log_scale_fits(x):
+        axes[1, 1].set_xscale("log")  # the axes share x
     for a in axes.flat:
         a.grid(alpha=0.3)
     fig.tight_layout()
