@@ -106,6 +106,9 @@ def regime_figure(name, key, points, out):
     axT.plot(x[periodic], T[periodic], "bs", label="period T (periodic)")
     axT.plot(x[~periodic], lag[~periodic], "bs", mfc="none", label="dominant peak's lag (aperiodic)")
     axT.set_ylabel("T [time units]")
+    longest = np.nanmax(np.concatenate([T[periodic], lag[~periodic]]), initial=0.0)
+    if longest > 0:
+        axT.set_ylim(0.0, 1.15 * longest)  # from zero, so that periods 1 % apart do not read as a trend
     axT.set_xlabel(key)
     axT.legend(fontsize=8)
     if log_scale_fits(x):
