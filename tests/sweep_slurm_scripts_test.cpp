@@ -89,7 +89,8 @@ TEST(SweepSlurmScripts, BadOptionsAreRefusedNamingOptionValueAndWhatIsAcceptedBe
       {{"--sbatch-arg", "--mem=4G"}, {"--sbatch-arg '--mem=4G'", "only with --scheduler slurm"}},
       {{"--scheduler", "slurm", "--status"}, {"--status", "without --scheduler"}},
       {{"--status", "--table-only"}, {"exclude each other"}},
-      {{"--point", "0.3"}, {"--point 0.3: not one of the sweep's values"}},
+      {{"--point", "0.3"}, {"--point 0.3: not one of the sweep's values of output.checkpoint_interval",
+                            "(accepted, as the sweep file spells them: 0.05 0.1 0.2)"}},
   };
   for (const auto& [args, words] : cases) {
     std::string line;

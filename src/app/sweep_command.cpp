@@ -59,9 +59,13 @@ int hf::app::sweep_main(int argc, char** argv) {
   }
   const std::string series = fs::path(sweep_file).stem().string();
   const std::string& one = point.empty() ? only : point;
-  if (!one.empty() && std::none_of(plan.points.begin(), plan.points.end(), [&](auto& p) { return p.value == one; }))
-    return refuse(std::string(point.empty() ? "--only " : "--point ") + one + ": not one of the sweep's values (" +
-                  plan.key + ")");
+  if (!one.empty() && std::none_of(plan.points.begin(), plan.points.end(), [&](auto& p) { return p.value == one; })) {
+    // A point is named by its value as the sweep file spells it, not by its index.
+    std::string accepted;
+    for (const auto& p : plan.points) accepted += (accepted.empty() ? "" : " ") + p.value;
+    return refuse(std::string(point.empty() ? "--only " : "--point ") + one + ": not one of the sweep's values of " +
+                  plan.key + " (accepted, as the sweep file spells them: " + accepted + ")");
+  }
   std::vector<const hf::SweepPoint*> selected;
   for (const auto& p : plan.points)
     if (one.empty() || p.value == one) selected.push_back(&p);
