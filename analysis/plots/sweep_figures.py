@@ -22,7 +22,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import numpy as np  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
-from hfplot import Analysis, load_summary, log_scale_fits, save  # noqa: E402
+from hfplot import Analysis, load_summary, log_scale_fits, period_axis_from_zero, save  # noqa: E402
 
 
 def value(summary, key):
@@ -80,11 +80,8 @@ def four_panels(runs, param, out):
         ax2.plot(x[other], peak[other], "bs", mfc="none", label="dominant peak, not periodic")
     ax2.legend(fontsize=8, loc="upper right")
     ax2.set_ylabel("period T [time units]", color="b")
-    # From zero: autoscaled, two periods 1 % apart would fill the panel and read as a trend.
     ax.set_ylim(min(0.0, np.nanmin(g("max_autocorrelation_velocity"), initial=0.0)), 1.0)
-    longest = np.nanmax(np.concatenate([g("period_velocity"), peak]), initial=0.0)
-    if longest > 0:
-        ax2.set_ylim(0.0, 1.15 * longest)
+    period_axis_from_zero(ax2, g("period_velocity"), peak)
     ax.set_title("periodicity of velocity at the probe", fontsize=9)
     for a in axes[1]:
         a.set_xlabel(param)
