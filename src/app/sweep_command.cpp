@@ -4,7 +4,6 @@
 // (--scheduler local) one point after the other; on Slurm (--scheduler slurm) as one array job
 // and a table job after it. --status tells each point's state from its files, whichever ran it.
 // The steps themselves are app/series_steps.hpp, which `hopperflow study` runs for each series.
-#include <algorithm>
 #include <boost/program_options.hpp>
 #include <filesystem>
 #include <iostream>
@@ -59,16 +58,16 @@ int hf::app::sweep_main(int argc, char** argv) {
   }
   const std::string series = fs::path(sweep_file).stem().string();
   const std::string& one = point.empty() ? only : point;
-  if (!one.empty() && std::none_of(plan.points.begin(), plan.points.end(), [&](auto& p) { return p.value == one; })) {
-    // A point is named by its value as the sweep file spells it, not by its index.
-    std::string accepted;
-    for (const auto& p : plan.points) accepted += (accepted.empty() ? "" : " ") + p.value;
+  std::vector<const hf::SweepPoint*> selected;
+  std::string accepted;
+  for (const auto& p : plan.points) {
+    if (one.empty() || p.value == one) selected.push_back(&p);
+    accepted += (accepted.empty() ? "" : " ") + p.value;
+  }
+  // A point is named by its value as the sweep file spells it, not by its index.
+  if (!one.empty() && selected.empty())
     return refuse(std::string(point.empty() ? "--only " : "--point ") + one + ": not one of the sweep's values of " +
                   plan.key + " (accepted, as the sweep file spells them: " + accepted + ")");
-  }
-  std::vector<const hf::SweepPoint*> selected;
-  for (const auto& p : plan.points)
-    if (one.empty() || p.value == one) selected.push_back(&p);
 
   if (o.status) {
     std::vector<hf::PointStatus> statuses;
