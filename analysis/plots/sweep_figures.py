@@ -78,7 +78,9 @@ def four_panels(runs, param, out):
     other = ~np.isfinite(g("period_velocity")) & np.isfinite(peak)
     if other.any():
         ax2.plot(x[other], peak[other], "bs", mfc="none", label="dominant peak, not periodic")
-    ax2.legend(fontsize=8, loc="upper right")
+    # One legend for both axes, low where the autocorrelation (above 0.4) and the periods leave room.
+    handles = ax.get_legend_handles_labels()[0] + ax2.get_legend_handles_labels()[0]
+    ax2.legend(handles=handles, fontsize=8, loc="lower right")
     ax2.set_ylabel("period T [time units]", color="b")
     ax.set_ylim(min(0.0, np.nanmin(g("max_autocorrelation_velocity"), initial=0.0)), 1.0)
     period_axis_from_zero(ax2, g("period_velocity"), peak)
