@@ -4,7 +4,8 @@
 # found before (build-fuzz/corpus/TARGET/, written by libFuzzer) plus the committed seeds of
 # fuzz/corpus/TARGET/, which it only reads. Crash, leak, timeout and out-of-memory inputs go to
 # build-fuzz/crashes/TARGET/; the run's output to build-fuzz/logs/TARGET.log.
-# Prints a line a target (CPU seconds, executions, coverage, crash files); exits 1 on any finding.
+# Prints a line a target (CPU seconds, executions, coverage, crash files); exits 1 on any finding,
+# 2 if a fuzzer was stopped by SIGINT (libFuzzer's exit 72) before its time and found nothing.
 # usage: scripts/fuzz.sh [SECONDS] [TARGET ...]   (targets: config grain_csv mesh_obj mesh_stl
 #        sweep_plan run_file run_contents; default all).  HOPPERFLOW_FUZZ_BUILD: the build folder.
 #        HOPPERFLOW_FUZZ_KEEP_GOING=1: go on after a finding (libFuzzer's -fork=1 -ignore_crashes=1),
@@ -55,9 +56,12 @@ for t in "${targets[@]}"; do
   found=$(find "$crashes" -type f -newer "$stamp" | wc -l)
   printf '%-11s %8.1f %12s %6s %6s %7s  %s\n' "$t" "$(tail -1 "$cpu" | awk '{print $1 + $2}')" \
     "${execs:-?}" "${cov:-?}" "${ft:-?}" "$(find "$corpus" -type f | wc -l)" "$found"
-  if ((rc != 0 || found > 0)); then
+  if ((found > 0 || (rc != 0 && rc != 72))); then
     status=1
     echo "  $t: exit $rc, findings in $crashes/ (log: $log)" >&2
+  elif ((rc == 72)); then
+    ((status == 1)) || status=2
+    echo "  $t: stopped by SIGINT before its $seconds s, no findings (log: $log)" >&2
   fi
 done
 exit "$status"
