@@ -101,3 +101,40 @@ TEST(AnalysisFigures, MakeFiguresAndSweepFiguresWriteEveryPlot) {
   EXPECT_FALSE(fs::exists(d / "without" / "sweep_cov_profiles.png"));
   fs::remove_all(d);
 }
+
+// The periodicity panel's one legend for its two y axes goes to the corner that neither axis' lines
+// nor markers cross (lower right first), segments between markers included.
+TEST(AnalysisFigures, SweepLegendTakesTheCornerNoLineOfEitherAxisCrosses) {
+  if (!python_has_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib/h5py/numpy: figure scripts not tested";
+  const fs::path d = fs::temp_directory_path() / ("hf_legend_" + std::to_string(getpid()));
+  fs::create_directories(d);
+  const std::string script = (d / "corners.py").string();
+  std::FILE* f = std::fopen(script.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fprintf(f, "%s",
+               "import sys\n"
+               "import matplotlib\n"
+               "matplotlib.use('Agg')\n"
+               "import matplotlib.pyplot as plt\n"
+               "from sweep_figures import emptiest_corner\n"
+               "def corner(a_xy, b_xy, b_style):\n"
+               "    fig, ax = plt.subplots()\n"
+               "    ax2 = ax.twinx()\n"
+               "    ax.plot(*a_xy, 'ko-')\n"
+               "    ax2.plot(*b_xy, b_style)\n"
+               "    for a in (ax, ax2):\n"
+               "        a.set_xlim(0, 2)\n"
+               "        a.set_ylim(0, 1)\n"
+               "    return emptiest_corner((ax, ax2))\n"
+               "high = ([0, 1, 2], [0.9, 0.95, 0.9])\n"
+               "print(corner(high, ([0, 1, 2], [0.6, 0.6, 0.6]), 'bs--'))\n"
+               "print(corner(high, ([1.0, 1.9], [0.6, 0.05]), 'bs'))\n"
+               "print(corner(([0, 2], [0.5, -0.3]), ([0.1], [0.1]), 'bs'))\n");
+  std::fclose(f);
+  const std::string plots = std::string(HOPPERFLOW_SOURCE_DIR) + "/analysis/plots";
+  ASSERT_EQ(std::system(("PYTHONPATH=" + plots + " /usr/bin/python3 " + script + " > " + (d / "out.txt").string()).c_str()), 0);
+  // Nothing low; the twin axis' lone marker at lower right; a line crossing lower right between its
+  // ends (one outside the plot) and a marker at lower left.
+  EXPECT_EQ(read_text_file(d / "out.txt"), "lower right\nlower left\nupper right\n");
+  fs::remove_all(d);
+}

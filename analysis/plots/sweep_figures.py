@@ -48,6 +48,37 @@ def sort_key(label):
         return (1, 0.0, label)
 
 
+CORNERS = ("lower right", "lower left", "upper right", "upper left")  # the order ties are broken in
+
+
+def emptiest_corner(axes, width=0.45, height=0.3):
+    """The corner of the shared plot area that the lines and markers of all `axes` (twins of one plot)
+    cross least, for a legend of them all: matplotlib's "best" sees only its own axes' artists.
+    Each line is sampled along its segments in the axes' fraction coordinates, so a segment that
+    crosses a corner between two markers counts too."""
+    counts = dict.fromkeys(CORNERS, 0)
+    for ax in axes:
+        ax.get_xlim(), ax.get_ylim()  # settle a pending autoscale, or transData maps to stale limits
+        to_fraction = ax.transData + ax.transAxes.inverted()
+        for line in ax.get_lines():
+            xy = np.column_stack([np.asarray(v, dtype=float) for v in line.get_data()])
+            xy = xy[np.isfinite(xy).all(axis=1)]
+            if len(xy) == 0:
+                continue
+            f = to_fraction.transform(xy)
+            if len(f) > 1 and line.get_linestyle() not in ("None", "none", " ", ""):
+                t = np.linspace(0.0, 1.0, 25)[:, None, None]
+                f = (f[:-1] + t * (f[1:] - f[:-1])).reshape(-1, 2)
+            f = f[((f >= 0.0) & (f <= 1.0)).all(axis=1)]  # outside the plot area hides nothing
+            low, left = f[:, 1] < height, f[:, 0] < width
+            high, right = f[:, 1] > 1.0 - height, f[:, 0] > 1.0 - width
+            counts["lower right"] += int(np.sum(low & right))
+            counts["lower left"] += int(np.sum(low & left))
+            counts["upper right"] += int(np.sum(high & right))
+            counts["upper left"] += int(np.sum(high & left))
+    return min(CORNERS, key=lambda c: counts[c])  # min keeps the first of equal counts
+
+
 def four_panels(runs, param, out):
     runs = sorted(runs, key=lambda r: r[0])
     x = np.array([r[0] for r in runs])
@@ -78,9 +109,6 @@ def four_panels(runs, param, out):
     other = ~np.isfinite(g("period_velocity")) & np.isfinite(peak)
     if other.any():
         ax2.plot(x[other], peak[other], "bs", mfc="none", label="dominant peak, not periodic")
-    # One legend for both axes, low where the autocorrelation (above 0.4) and the periods leave room.
-    handles = ax.get_legend_handles_labels()[0] + ax2.get_legend_handles_labels()[0]
-    ax2.legend(handles=handles, fontsize=8, loc="lower right")
     ax2.set_ylabel("period T [time units]", color="b")
     ax.set_ylim(min(0.0, np.nanmin(g("max_autocorrelation_velocity"), initial=0.0)), 1.0)
     period_axis_from_zero(ax2, g("period_velocity"), peak)
@@ -89,6 +117,9 @@ def four_panels(runs, param, out):
         a.set_xlabel(param)
     if log_scale_fits(x):
         axes[1, 1].set_xscale("log")  # the axes share x
+    # One legend for both axes, placed once their scales are final.
+    handles = ax.get_legend_handles_labels()[0] + ax2.get_legend_handles_labels()[0]
+    ax2.legend(handles=handles, fontsize=8, loc=emptiest_corner((ax, ax2)))
     for a in axes.flat:
         a.grid(alpha=0.3)
     fig.tight_layout()
