@@ -102,39 +102,39 @@ TEST(AnalysisFigures, MakeFiguresAndSweepFiguresWriteEveryPlot) {
   fs::remove_all(d);
 }
 
-// The periodicity panel's one legend for its two y axes goes to the corner that neither axis' lines
-// nor markers cross (lower right first), segments between markers included.
-TEST(AnalysisFigures, SweepLegendTakesTheCornerNoLineOfEitherAxisCrosses) {
+// A sweep panel's one legend for its two y axes goes where it hides least of either axis' lines,
+// markers and error bars (lower right first), segments between markers included.
+TEST(AnalysisFigures, SweepLegendGoesWhereItHidesNoLineOfEitherAxis) {
   if (!python_has_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib/h5py/numpy: figure scripts not tested";
   const fs::path d = fs::temp_directory_path() / ("hf_legend_" + std::to_string(getpid()));
   fs::create_directories(d);
-  const std::string script = (d / "corners.py").string();
+  const std::string script = (d / "places.py").string();
   std::FILE* f = std::fopen(script.c_str(), "w");
   ASSERT_NE(f, nullptr);
   std::fprintf(f, "%s",
-               "import sys\n"
                "import matplotlib\n"
                "matplotlib.use('Agg')\n"
                "import matplotlib.pyplot as plt\n"
-               "from sweep_figures import emptiest_corner\n"
-               "def corner(a_xy, b_xy, b_style):\n"
+               "from sweep_figures import emptiest_place\n"
+               "def place(a_xy, a_style, b_xy, b_style):\n"
                "    fig, ax = plt.subplots()\n"
                "    ax2 = ax.twinx()\n"
-               "    ax.plot(*a_xy, 'ko-')\n"
+               "    ax.plot(*a_xy, a_style)\n"
                "    ax2.plot(*b_xy, b_style)\n"
                "    for a in (ax, ax2):\n"
                "        a.set_xlim(0, 2)\n"
                "        a.set_ylim(0, 1)\n"
-               "    return emptiest_corner((ax, ax2))\n"
+               "    return emptiest_place((ax, ax2), 0.45, 0.3)\n"
                "high = ([0, 1, 2], [0.9, 0.95, 0.9])\n"
-               "print(corner(high, ([0, 1, 2], [0.6, 0.6, 0.6]), 'bs--'))\n"
-               "print(corner(high, ([1.0, 1.9], [0.6, 0.05]), 'bs'))\n"
-               "print(corner(([0, 2], [0.5, -0.3]), ([0.1], [0.1]), 'bs'))\n");
+               "print(place(high, 'ko-', ([0, 1, 2], [0.6, 0.6, 0.6]), 'bs--'))\n"
+               "print(place(high, 'ko-', ([1.0, 1.9], [0.6, 0.05]), 'bs'))\n"
+               "print(place(([0, 2], [0.5, -0.3]), 'ko-', ([0.1], [0.1]), 'bs'))\n"
+               "print(place(([0.1, 1.9], [0.1, 0.9]), 'ko', ([0.1, 1.9], [0.9, 0.1]), 'bs'))\n");
   std::fclose(f);
   const std::string plots = std::string(HOPPERFLOW_SOURCE_DIR) + "/analysis/plots";
   ASSERT_EQ(std::system(("PYTHONPATH=" + plots + " /usr/bin/python3 " + script + " > " + (d / "out.txt").string()).c_str()), 0);
   // Nothing low; the twin axis' lone marker at lower right; a line crossing lower right between its
-  // ends (one outside the plot) and a marker at lower left.
-  EXPECT_EQ(read_text_file(d / "out.txt"), "lower right\nlower left\nupper right\n");
+  // ends (one outside the plot) and a marker at lower left; a marker in every corner.
+  EXPECT_EQ(read_text_file(d / "out.txt"), "lower right\nlower left\nupper right\ncenter right\n");
   fs::remove_all(d);
 }

@@ -21,6 +21,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import numpy as np  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
 
 from hfplot import Analysis, load_summary, log_scale_fits, period_axis_from_zero, save  # noqa: E402
 
@@ -48,35 +49,62 @@ def sort_key(label):
         return (1, 0.0, label)
 
 
-CORNERS = ("lower right", "lower left", "upper right", "upper left")  # the order ties are broken in
+# Legend places in the order ties are broken in, each as where its box starts along x and y: 0 at
+# the left or bottom edge, 1 flush with the right or top edge, 0.5 centred.
+PLACES = {"lower right": (1, 0), "lower left": (0, 0), "upper right": (1, 1), "upper left": (0, 1),
+          "center right": (1, 0.5), "center left": (0, 0.5), "lower center": (0.5, 0), "upper center": (0.5, 1)}
+# What a legend may hide, by weight: a data point as much as a whole segment of line (25 samples),
+# an error bar's cap a fifth of that.
+POINT_WEIGHT, CAP_WEIGHT = 25, 5
 
 
-def emptiest_corner(axes, width=0.45, height=0.3):
-    """The corner of the shared plot area that the lines and markers of all `axes` (twins of one plot)
-    cross least, for a legend of them all: matplotlib's "best" sees only its own axes' artists.
-    Each line is sampled along its segments in the axes' fraction coordinates, so a segment that
-    crosses a corner between two markers counts too."""
-    counts = dict.fromkeys(CORNERS, 0)
+def emptiest_place(axes, width, height):
+    """The place in the shared plot area where a legend of `width` x `height` (fractions of the
+    axes) hides least of the lines, markers and error bars of all `axes` (twins of one plot):
+    matplotlib's "best" sees only its own axes' artists. Lines are sampled along their segments
+    in the axes' fraction coordinates, so a segment that crosses a place between two markers
+    counts too, less than a marker."""
+    points, weights = [], []
     for ax in axes:
         ax.get_xlim(), ax.get_ylim()  # settle a pending autoscale, or transData maps to stale limits
         to_fraction = ax.transData + ax.transAxes.inverted()
+        # (points in data coordinates, joined by segments?, weight of each point): lines, then error bars.
+        shapes = []
         for line in ax.get_lines():
-            xy = np.column_stack([np.asarray(v, dtype=float) for v in line.get_data()])
+            marker = line.get_marker()
+            weight = 0 if marker in ("None", "none", " ", "", None) else CAP_WEIGHT if marker in ("_", "|") else POINT_WEIGHT
+            shapes.append((np.column_stack(line.get_data()), line.get_linestyle() not in ("None", "none", " ", ""), weight))
+        shapes += [(seg, True, 0) for c in ax.collections if isinstance(c, LineCollection) for seg in c.get_segments()]
+        for xy, joined, weight in shapes:
+            xy = np.asarray(xy, dtype=float)
             xy = xy[np.isfinite(xy).all(axis=1)]
             if len(xy) == 0:
                 continue
             f = to_fraction.transform(xy)
-            if len(f) > 1 and line.get_linestyle() not in ("None", "none", " ", ""):
+            points.append(f)
+            weights.append(np.full(len(f), float(weight)))
+            if joined and len(f) > 1:
                 t = np.linspace(0.0, 1.0, 25)[:, None, None]
-                f = (f[:-1] + t * (f[1:] - f[:-1])).reshape(-1, 2)
-            f = f[((f >= 0.0) & (f <= 1.0)).all(axis=1)]  # outside the plot area hides nothing
-            low, left = f[:, 1] < height, f[:, 0] < width
-            high, right = f[:, 1] > 1.0 - height, f[:, 0] > 1.0 - width
-            counts["lower right"] += int(np.sum(low & right))
-            counts["lower left"] += int(np.sum(low & left))
-            counts["upper right"] += int(np.sum(high & right))
-            counts["upper left"] += int(np.sum(high & left))
-    return min(CORNERS, key=lambda c: counts[c])  # min keeps the first of equal counts
+                points.append((f[:-1] + t * (f[1:] - f[:-1])).reshape(-1, 2))
+                weights.append(np.ones(len(points[-1])))
+    if not points:
+        return next(iter(PLACES))
+    p, w = np.vstack(points), np.concatenate(weights)
+
+    def hidden(place):
+        x0, y0 = (start * (1.0 - size) for start, size in zip(PLACES[place], (width, height)))
+        inside = (p[:, 0] >= x0) & (p[:, 0] <= x0 + width) & (p[:, 1] >= y0) & (p[:, 1] <= y0 + height)
+        return float(np.sum(w[inside]))
+    return min(PLACES, key=hidden)  # min keeps the first of equal counts
+
+
+def legend_in_emptiest_place(pair, pad=0.03):
+    """One legend for an axis and its twin, drawn on the twin (above both), where it hides least; its size is measured from a first draft of it, so call once the scales are final."""
+    handles = [h for a in pair for h in a.get_legend_handles_labels()[0]]
+    draft = pair[1].legend(handles=handles, fontsize=8)
+    box = draft.get_window_extent(pair[1].figure.canvas.get_renderer()).transformed(pair[1].transAxes.inverted())
+    draft.remove()
+    pair[1].legend(handles=handles, fontsize=8, loc=emptiest_place(pair, box.width + pad, box.height + pad))
 
 
 def four_panels(runs, param, out):
@@ -85,6 +113,7 @@ def four_panels(runs, param, out):
     s = [r[1] for r in runs]
     g = lambda k: np.array([value(d, k) for d in s])  # noqa: E731
     fig, axes = plt.subplots(2, 2, figsize=(11, 8), sharex=True)
+    twins = []  # (axis, its twin): each pair gets one legend once the scales are final
     ax = axes[0, 0]
     ax.plot(x, g("discharge_rate"), "ko-")
     ax.set_ylabel("discharge rate [mass/time]")
@@ -98,7 +127,7 @@ def four_panels(runs, param, out):
         ax2.plot(x, cov, "rs--", label="COV")
         ax2.set_ylabel("COV [-]", color="r")
         ax.set_title(f"{name} at the probe", fontsize=9)
-        ax.legend(fontsize=8, loc="upper left")
+        twins.append((ax, ax2))
     ax = axes[1, 1]
     ax.plot(x, g("max_autocorrelation_velocity"), "ko-", label="max autocorrelation")
     ax.set_ylabel("maximum autocorrelation of velocity [-]")
@@ -117,12 +146,12 @@ def four_panels(runs, param, out):
         a.set_xlabel(param)
     if log_scale_fits(x):
         axes[1, 1].set_xscale("log")  # the axes share x
-    # One legend for both axes, placed once their scales are final.
-    handles = ax.get_legend_handles_labels()[0] + ax2.get_legend_handles_labels()[0]
-    ax2.legend(handles=handles, fontsize=8, loc=emptiest_corner((ax, ax2)))
+    twins.append((ax, ax2))
     for a in axes.flat:
         a.grid(alpha=0.3)
     fig.tight_layout()
+    for pair in twins:  # after the layout: it sets the axes' sizes, hence the legends' fractions
+        legend_in_emptiest_place(pair)
     return save(fig, out, "sweep_four_panels")
 
 
