@@ -103,38 +103,16 @@ TEST(AnalysisFigures, MakeFiguresAndSweepFiguresWriteEveryPlot) {
 }
 
 // A sweep panel's one legend for its two y axes goes where it hides least of either axis' lines,
-// markers and error bars (lower right first), segments between markers included.
+// markers and error bars (lower right first), segments between markers included
+// (tests/sweep_legend_places.py has the cases).
 TEST(AnalysisFigures, SweepLegendGoesWhereItHidesNoLineOfEitherAxis) {
   if (!python_has_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib/h5py/numpy: figure scripts not tested";
-  const fs::path d = fs::temp_directory_path() / ("hf_legend_" + std::to_string(getpid()));
-  fs::create_directories(d);
-  const std::string script = (d / "places.py").string();
-  std::FILE* f = std::fopen(script.c_str(), "w");
-  ASSERT_NE(f, nullptr);
-  std::fprintf(f, "%s",
-               "import matplotlib\n"
-               "matplotlib.use('Agg')\n"
-               "import matplotlib.pyplot as plt\n"
-               "from sweep_figures import emptiest_place\n"
-               "def place(a_xy, a_style, b_xy, b_style):\n"
-               "    fig, ax = plt.subplots()\n"
-               "    ax2 = ax.twinx()\n"
-               "    ax.plot(*a_xy, a_style)\n"
-               "    ax2.plot(*b_xy, b_style)\n"
-               "    for a in (ax, ax2):\n"
-               "        a.set_xlim(0, 2)\n"
-               "        a.set_ylim(0, 1)\n"
-               "    return emptiest_place((ax, ax2), 0.45, 0.3)\n"
-               "high = ([0, 1, 2], [0.9, 0.95, 0.9])\n"
-               "print(place(high, 'ko-', ([0, 1, 2], [0.6, 0.6, 0.6]), 'bs--'))\n"
-               "print(place(high, 'ko-', ([1.0, 1.9], [0.6, 0.05]), 'bs'))\n"
-               "print(place(([0, 2], [0.5, -0.3]), 'ko-', ([0.1], [0.1]), 'bs'))\n"
-               "print(place(([0.1, 1.9], [0.1, 0.9]), 'ko', ([0.1, 1.9], [0.9, 0.1]), 'bs'))\n");
-  std::fclose(f);
-  const std::string plots = std::string(HOPPERFLOW_SOURCE_DIR) + "/analysis/plots";
-  ASSERT_EQ(std::system(("PYTHONPATH=" + plots + " /usr/bin/python3 " + script + " > " + (d / "out.txt").string()).c_str()), 0);
-  // Nothing low; the twin axis' lone marker at lower right; a line crossing lower right between its
-  // ends (one outside the plot) and a marker at lower left; a marker in every corner.
-  EXPECT_EQ(read_text_file(d / "out.txt"), "lower right\nlower left\nupper right\ncenter right\n");
-  fs::remove_all(d);
+  const fs::path out = fs::temp_directory_path() / ("hf_legend_" + std::to_string(getpid()) + ".txt");
+  const std::string source = HOPPERFLOW_SOURCE_DIR;
+  ASSERT_EQ(std::system(("PYTHONPATH=" + source + "/analysis/plots /usr/bin/python3 " + source +
+                         "/tests/sweep_legend_places.py > " + out.string()).c_str()),
+            0);
+  EXPECT_EQ(read_text_file(out),
+            "lower right\nlower left\nupper right\ncenter right\nlower right\nlower left\nlower right\nclear\n");
+  fs::remove(out);
 }

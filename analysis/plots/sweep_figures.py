@@ -53,9 +53,12 @@ def sort_key(label):
 # the left or bottom edge, 1 flush with the right or top edge, 0.5 centred.
 PLACES = {"lower right": (1, 0), "lower left": (0, 0), "upper right": (1, 1), "upper left": (0, 1),
           "center right": (1, 0.5), "center left": (0, 0.5), "lower center": (0.5, 0), "upper center": (0.5, 1)}
-# What a legend may hide, by weight: a data point as much as a whole segment of line (25 samples),
-# an error bar's cap a fifth of that.
-POINT_WEIGHT, CAP_WEIGHT = 25, 5
+# What a legend may hide, by weight: each of a segment's SAMPLES inner points 1, so a data point as
+# much as a whole segment of line, an error bar's cap a fifth of that.
+SAMPLES = 25
+POINT_WEIGHT, CAP_WEIGHT = SAMPLES, SAMPLES / 5
+NO_STYLE = ("None", "none", " ", "", None)
+LEGEND = dict(fontsize=8)
 
 
 def emptiest_place(axes, width, height):
@@ -63,29 +66,30 @@ def emptiest_place(axes, width, height):
     axes) hides least of the lines, markers and error bars of all `axes` (twins of one plot):
     matplotlib's "best" sees only its own axes' artists. Lines are sampled along their segments
     in the axes' fraction coordinates, so a segment that crosses a place between two markers
-    counts too, less than a marker."""
+    counts too, less than a marker; a NaN breaks a line, as it does when drawn."""
     points, weights = [], []
+    t = np.linspace(0.0, 1.0, SAMPLES + 2)[1:-1, None, None]
     for ax in axes:
         ax.get_xlim(), ax.get_ylim()  # settle a pending autoscale, or transData maps to stale limits
         to_fraction = ax.transData + ax.transAxes.inverted()
         # (points in data coordinates, joined by segments?, weight of each point): lines, then error bars.
-        shapes = []
-        for line in ax.get_lines():
-            marker = line.get_marker()
-            weight = 0 if marker in ("None", "none", " ", "", None) else CAP_WEIGHT if marker in ("_", "|") else POINT_WEIGHT
-            shapes.append((np.column_stack(line.get_data()), line.get_linestyle() not in ("None", "none", " ", ""), weight))
+        shapes = [(np.column_stack(line.get_data()), line.get_linestyle() not in NO_STYLE,
+                   0 if line.get_marker() in NO_STYLE else CAP_WEIGHT if line.get_marker() in ("_", "|") else POINT_WEIGHT)
+                  for line in ax.get_lines()]
         shapes += [(seg, True, 0) for c in ax.collections if isinstance(c, LineCollection) for seg in c.get_segments()]
         for xy, joined, weight in shapes:
-            xy = np.asarray(xy, dtype=float)
-            xy = xy[np.isfinite(xy).all(axis=1)]
-            if len(xy) == 0:
+            xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+            ok = np.isfinite(xy).all(axis=1)
+            if not ok.any():
                 continue
-            f = to_fraction.transform(xy)
-            points.append(f)
-            weights.append(np.full(len(f), float(weight)))
-            if joined and len(f) > 1:
-                t = np.linspace(0.0, 1.0, 25)[:, None, None]
-                points.append((f[:-1] + t * (f[1:] - f[:-1])).reshape(-1, 2))
+            f = np.full_like(xy, np.nan)
+            f[ok] = to_fraction.transform(xy[ok])
+            points.append(f[ok])
+            weights.append(np.full(int(ok.sum()), float(weight)))
+            drawn = ok[:-1] & ok[1:]  # the segments with both ends finite
+            if joined and drawn.any():
+                a, b = f[:-1][drawn], f[1:][drawn]
+                points.append((a + t * (b - a)).reshape(-1, 2))
                 weights.append(np.ones(len(points[-1])))
     if not points:
         return next(iter(PLACES))
@@ -99,12 +103,15 @@ def emptiest_place(axes, width, height):
 
 
 def legend_in_emptiest_place(pair, pad=0.03):
-    """One legend for an axis and its twin, drawn on the twin (above both), where it hides least; its size is measured from a first draft of it, so call once the scales are final."""
+    """One legend for an axis and its twin, drawn on the twin (above both), where it hides least.
+    Its size is measured from a first draft of it in the twin's axes fractions, so call it once
+    the scales and the layout (tight_layout sets the axes' sizes) are final; `pad` covers the
+    legend's distance from the axes' edge."""
     handles = [h for a in pair for h in a.get_legend_handles_labels()[0]]
-    draft = pair[1].legend(handles=handles, fontsize=8)
+    draft = pair[1].legend(handles=handles, **LEGEND)
     box = draft.get_window_extent(pair[1].figure.canvas.get_renderer()).transformed(pair[1].transAxes.inverted())
     draft.remove()
-    pair[1].legend(handles=handles, fontsize=8, loc=emptiest_place(pair, box.width + pad, box.height + pad))
+    return pair[1].legend(handles=handles, loc=emptiest_place(pair, box.width + pad, box.height + pad), **LEGEND)
 
 
 def four_panels(runs, param, out):
