@@ -5,7 +5,8 @@
 # fuzz/corpus/TARGET/, which it only reads. Crash, leak, timeout and out-of-memory inputs go to
 # build-fuzz/crashes/TARGET/; the run's output to build-fuzz/logs/TARGET.log.
 # Prints a line a target (CPU seconds, executions, coverage, crash files); exits 1 on any finding,
-# 2 if a fuzzer was stopped by SIGINT (libFuzzer's exit 72) before its time and found nothing.
+# 2 if the build fails, 3 if a fuzzer was interrupted (SIGINT or SIGTERM: libFuzzer's exit 72)
+# before its time without a finding; an interrupt (Ctrl-C reaches the fuzzer first) stops the list.
 # usage: scripts/fuzz.sh [SECONDS] [TARGET ...]   (targets: config grain_csv mesh_obj mesh_stl
 #        sweep_plan run_file run_contents; default all).  HOPPERFLOW_FUZZ_BUILD: the build folder.
 #        HOPPERFLOW_FUZZ_KEEP_GOING=1: go on after a finding (libFuzzer's -fork=1 -ignore_crashes=1),
@@ -23,9 +24,10 @@ build=${HOPPERFLOW_FUZZ_BUILD:-build-fuzz}
 keep_going=()
 [ "${HOPPERFLOW_FUZZ_KEEP_GOING:-0}" = 1 ] && keep_going=(-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1)
 
+build_failed() { echo "fuzz.sh: building the fuzz targets in $build failed (see the output above)" >&2; exit 2; }
 CC=clang CXX=clang++ nice -n 10 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DHOPPERFLOW_FUZZ=ON -DHOPPERFLOW_TESTS=OFF >/dev/null
-nice -n 10 cmake --build "$build" -j2 --target "${targets[@]/%/_fuzz}" >/dev/null
+  -DHOPPERFLOW_FUZZ=ON -DHOPPERFLOW_TESTS=OFF >/dev/null || build_failed
+nice -n 10 cmake --build "$build" -j2 --target "${targets[@]/%/_fuzz}" >/dev/null || build_failed
 
 status=0
 printf '%-11s %8s %12s %6s %6s %7s  %s\n' target cpu_s executions cov ft corpus findings
@@ -60,8 +62,9 @@ for t in "${targets[@]}"; do
     status=1
     echo "  $t: exit $rc, findings in $crashes/ (log: $log)" >&2
   elif ((rc == 72)); then
-    ((status == 1)) || status=2
-    echo "  $t: stopped by SIGINT before its $seconds s, no findings (log: $log)" >&2
+    ((status == 1)) || status=3
+    echo "  $t: interrupted before its $seconds s, no findings (log: $log); any targets after it are not run" >&2
   fi
+  ((rc != 72)) || break
 done
 exit "$status"
