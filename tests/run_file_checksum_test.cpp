@@ -195,6 +195,22 @@ TEST(RunFileChecksum, AFlippedBitInARecordOfTheDischargeOrInItsChecksumIsRefused
   }
 }
 
+// Found by fuzzing run_file (session 18): the index of /discharge/mass_passed says its one chunk
+// holds 0 bytes. The index has no checksum, and HDF5 1.10 read that chunk into a buffer of the
+// stated size, overrunning it (AddressSanitizer: heap-buffer-overflow in H5VM_memcpyvv under
+// H5Dread). The size is now checked against the chunk's shape before any read.
+TEST(RunFileChecksum, AChunkWhoseIndexedSizeIsNotItsShapesIsRefusedBeforeHdf5ReadsIt) {
+  const std::string found = (std::filesystem::path(HOPPERFLOW_TEST_DATA).parent_path().parent_path() /
+                             "fuzz/findings/run_file_discharge_chunk_of_size_0.h5").string();
+  TempDir dir("run_checksum_chunk_size");
+  const std::string copy = (dir.path / "run.h5").string();
+  std::filesystem::copy_file(found, copy);
+  const std::string message = refusal(copy);
+  EXPECT_NE(message.find(copy + ": /discharge/mass_passed is damaged: its chunk at row 0 holds 0 bytes, where its shape needs 4096"),
+            std::string::npos)
+      << message;
+}
+
 TEST(RunFileChecksum, AFlippedBitInAConfigValueIsRefusedAndProvenanceAddedOnResumeKeepsConfigSound) {
   TempDir dir("run_checksum_config");
   const std::string run_h5 = run_tiny_hopper(dir, "config", "");

@@ -268,6 +268,21 @@ std::vector<hsize_t> dataset_dims(hid_t loc, const std::string& name, const std:
   return dims_of(ds, name, file);
 }
 
+namespace {
+// The bytes a chunk of `ds` must hold when it is stored as it is (no filter) and its elements are
+// fixed-size numbers; 0 where no such size holds (filters, strings, compounds).
+hsize_t unfiltered_numeric_chunk_bytes(hid_t ds, hid_t dcpl, const std::vector<hsize_t>& chunk) {
+  if (H5Pget_nfilters(dcpl) != 0) return 0;
+  Id type(H5Dget_type(ds), H5Tclose);
+  if (!type.valid()) return 0;
+  const H5T_class_t cls = H5Tget_class(type);
+  if (cls != H5T_INTEGER && cls != H5T_FLOAT) return 0;
+  hsize_t bytes = H5Tget_size(type);
+  for (hsize_t c : chunk) bytes *= c;
+  return bytes;
+}
+}  // namespace
+
 hsize_t written_rows(hid_t ds, const std::string& name, const std::string& file) {
   return written_rows(ds, dims_of(ds, name, file), name, file);
 }
@@ -285,13 +300,24 @@ hsize_t written_rows(hid_t ds, const std::vector<hsize_t>& dims, const std::stri
     Id f(check(H5Iget_file_id(ds), file, "file of " + name), H5Fclose);
     if (H5Fget_eoa(f, &eoa) < 0) fail(file, "end of allocated space");
   }
+  // The chunk index (a version-1 B-tree at format 1.8) carries no checksum, and HDF5 1.10 reads
+  // an unfiltered chunk into a buffer of the size the index states: a damaged size makes its
+  // H5Dread overrun that buffer (found by fuzzing). Every chunk of an unfiltered numeric dataset
+  // holds exactly its shape's bytes, so any other size is damage.
+  const hsize_t chunk_bytes = unfiltered_numeric_chunk_bytes(ds, dcpl, chunk);
   for (offset[0] = 0; offset[0] < dims[0]; offset[0] += chunk[0]) {
     unsigned filters = 0;
     haddr_t at = HADDR_UNDEF;
     hsize_t bytes = 0;
     if (H5Dget_chunk_info_by_coord(ds, offset.data(), &filters, &at, &bytes) < 0)
       fail(file, "chunk index of " + name);
-    if (at == HADDR_UNDEF || at + bytes > eoa) return offset[0];
+    if (at == HADDR_UNDEF) return offset[0];
+    // Before the end-of-file test: a damaged size must not pass for a chunk a kill cut off (a
+    // kill leaves a chunk's size as HDF5 computed it).
+    if (chunk_bytes && bytes != chunk_bytes)
+      throw IoError(file + ": " + name + " is damaged: its chunk at row " + std::to_string(offset[0]) + " holds " +
+                    std::to_string(bytes) + " bytes, where its shape needs " + std::to_string(chunk_bytes));
+    if (at > eoa || bytes > eoa - at) return offset[0];
   }
   return dims[0];
 }

@@ -101,7 +101,8 @@ void read_dataset(hid_t loc, const std::string& name, hid_t mem_type, void* out,
 // kill inside a flush can leave an extent written and the index entry of its newest chunk not
 // (those rows read as the fill value and were never written), or that entry written and the
 // superblock's end of file not (reading it fails): HDF5 orders none of these writes. A dataset
-// that is not chunked: its extent.
+// that is not chunked: its extent. Throws IoError for a chunk of an unfiltered numeric dataset
+// whose size in the index is not its shape's: HDF5 would read it past its buffer.
 hsize_t written_rows(hid_t ds, const std::string& name, const std::string& file);
 // The same, given the dataset's extent `dims` (dims_of) when the caller has it already.
 hsize_t written_rows(hid_t ds, const std::vector<hsize_t>& dims, const std::string& name, const std::string& file);
