@@ -428,6 +428,42 @@ std::vector<double> frame_times(const std::string& path) {
   return t;
 }
 
+// A resume refused on a damaged record must not have cut anything before it found the damage:
+// the frames after the checkpoint, the discharge record and the in-situ rows are what a user
+// may still analyse, or resume from an older checkpoint (found by review in session 18: the
+// frames went first).
+TEST(RunFile, AResumeRefusedOnADamagedRecordLeavesEveryFrameAndRecordInPlace) {
+  auto p = make_grains(3);
+  const hf::SeriesLayout probe{"/probe", {}, {}, {{"value", {2}}}};
+  for (const char* missing : {"/discharge/grains_passed", "/probe/value"}) {
+    TempDir tmp;
+    const std::string path = tmp.file("run.h5");
+    {
+      hf::RunFileWriter w(path, hf::Config(), p);
+      w.create_series(probe);
+      for (int i = 0; i <= 50; ++i) {
+        w.append_discharge(0.01 * i, i, 2.0 * i);
+        const float row[2] = {float(i), -float(i)};
+        w.append_series("/probe", 0.01 * i, {row});
+        if (i % 10 == 0) w.append_frame(0.01 * i, p, coordination_of(p));
+      }
+    }
+    {
+      const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+      ASSERT_GE(H5Ldelete(f, missing, H5P_DEFAULT), 0) << missing;
+      H5Fclose(f);
+    }
+    const std::vector<double> all_frames{0, 0.1, 0.2, 0.3, 0.4, 0.5};
+    ASSERT_EQ(frame_times(path), all_frames);
+    EXPECT_THROW(hf::RunFileWriter::reopen_for_resume(path, 0.25), hf::IoError) << missing;
+    EXPECT_EQ(frame_times(path), all_frames) << missing;
+    for (const char* kept : {"/discharge/time", "/discharge/mass_passed", "/probe/time"}) {
+      if (std::string(kept) == missing) continue;
+      EXPECT_EQ(shape_of(path, kept).dims.at(0), 51u) << missing << ": " << kept;
+    }
+  }
+}
+
 // The state a kill inside append_frame's second flush left on CI, in a file of the format before
 // session 11 (object headers of version 1, which store the count): the newest frame's link on
 // disk, its group's link count still 0. Resuming before that frame must delete it; resuming

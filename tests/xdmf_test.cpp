@@ -149,7 +149,9 @@ void check_xdmf_matches(const fs::path& dir, const std::vector<double>& nonempty
   }
   EXPECT_EQ(times, nonempty_times);
   // No frame, no index file: it is made with the first frame.
-  if (nonempty_times.empty()) EXPECT_FALSE(fs::exists(dir / "run.xdmf.h5"));
+  if (nonempty_times.empty()) {
+    EXPECT_FALSE(fs::exists(dir / "run.xdmf.h5"));
+  }
 }
 
 TEST(Xdmf, DescribesEveryNonEmptyFrameOfTheRunFile) {

@@ -250,6 +250,10 @@ RunFileWriter RunFileWriter::reopen_for_resume(const std::string& path, double t
     s->set_precision(h5::read_string_attr(cfg, "output.precision", path));
   }
   s->frames = h5::open_group(s->file, "/frames", path);
+  // Everything is read and checked before anything is cut, so that a resume refused on a
+  // damaged record leaves every frame and record where it was. (A torn link count is repaired
+  // while the frame is open: closed at a count of 0, HDF5 would free the frame.)
+  std::vector<std::string> doomed, damage;
   bool any = false;
   std::size_t last_kept = 0;
   for (const auto& name : h5::child_names(s->frames, path)) {
@@ -267,10 +271,10 @@ RunFileWriter RunFileWriter::reopen_for_resume(const std::string& path, double t
       bytes = static_cast<int>(H5Tget_size(type));
       keep = t <= time;
     } catch (const IoError& e) {
-      log_warning(path + ": frame " + name + " is damaged and is deleted (" + e.what() + ")");
+      damage.push_back(path + ": frame " + name + " is damaged and is deleted (" + e.what() + ")");
     }
     if (!keep) {
-      if (H5Ldelete(s->frames, name.c_str(), H5P_DEFAULT) < 0) h5::fail(path, "deleting frame " + name);
+      doomed.push_back(name);
       continue;
     }
     const std::size_t index = std::stoul(name);
@@ -293,16 +297,22 @@ RunFileWriter RunFileWriter::reopen_for_resume(const std::string& path, double t
   const auto times = h5::read_doubles(s->file, kDischargeNames[0], path);
   hsize_t keep = 0;
   while (keep < len && times[keep] <= time) ++keep;
+  std::vector<std::pair<std::string, hsize_t>> series_rows;
+  for (const auto& group : SeriesGroup::find_all(s->file, path)) {
+    SeriesGroup g = SeriesGroup::open(s->file, group, path);
+    series_rows.emplace_back(group, g.rows_through(time));
+    s->series.emplace(group, std::move(g));
+  }
+
+  for (const auto& message : damage) log_warning(message);
+  for (const auto& name : doomed)
+    if (H5Ldelete(s->frames, name.c_str(), H5P_DEFAULT) < 0) h5::fail(path, "deleting frame " + name);
   for (auto& d : s->discharge)
     if (H5Dset_extent(d, &keep) < 0) h5::fail(path, "truncating the discharge record");
   if (s->discharge_checksum.valid() && H5Dset_extent(s->discharge_checksum, &keep) < 0)
     h5::fail(path, "truncating the discharge record");
   s->discharge_len = keep;
-  for (const auto& group : SeriesGroup::find_all(s->file, path)) {
-    SeriesGroup g = SeriesGroup::open(s->file, group, path);
-    g.truncate_after(time);
-    s->series.emplace(group, std::move(g));
-  }
+  for (const auto& [group, rows] : series_rows) s->series.at(group).truncate_to(rows);
   s->flush_all();
   write_xdmf(s->xdmf, std::filesystem::path(path).filename().string(), s->xdmf_frames);
   return RunFileWriter(std::move(s));

@@ -135,14 +135,19 @@ std::vector<double> SeriesGroup::constant(const std::string& name) const {
   return h5::read_doubles(group_id_, name, path_);
 }
 
-void SeriesGroup::truncate_after(double time) {
+hsize_t SeriesGroup::rows_through(double time) const {
   const std::vector<double> times = h5::read_doubles(group_id_, "time", path_);
-  hsize_t keep = 0;
-  while (keep < len_ && keep < times.size() && times[keep] <= time) ++keep;
-  set_rows(time_, keep, path_);
-  if (checksum_.valid()) set_rows(checksum_, keep, path_);
-  for (auto& f : fields_) set_rows(f, keep, path_);
-  len_ = keep;
+  hsize_t rows = 0;
+  while (rows < len_ && rows < times.size() && times[rows] <= time) ++rows;
+  return rows;
+}
+
+void SeriesGroup::truncate_to(hsize_t rows) {
+  rows = std::min(rows, len_);
+  set_rows(time_, rows, path_);
+  if (checksum_.valid()) set_rows(checksum_, rows, path_);
+  for (auto& f : fields_) set_rows(f, rows, path_);
+  len_ = rows;
 }
 
 void SeriesGroup::extend_and_write(hid_t ds, const std::vector<hsize_t>& shape, hid_t mem_type, const void* row) {

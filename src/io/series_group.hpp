@@ -11,7 +11,7 @@
 // Crash safety follows the run file's (run_file.hpp): rows are chunks of their own, written
 // once each, and what reaches the disk between flushes is never referenced by the last
 // flushed metadata. A kill can leave the fields one row longer than `time`; readers and
-// truncate_after cut every field to the length of `time`.
+// truncate_to cut every field to the length of `time`.
 #include <hdf5.h>
 
 #include <map>
@@ -38,8 +38,10 @@ class SeriesGroup {
   // Groups directly under the root that carry `series_fields`.
   static std::vector<std::string> find_all(hid_t file, const std::string& path);
 
-  // Cuts every dataset to the records with time <= `time` (exact comparison).
-  void truncate_after(double time);
+  // The records with time <= `time` (exact comparison); reads, changes nothing.
+  hsize_t rows_through(double time) const;
+  // Cuts every dataset to its first `rows` records (at most its length).
+  void truncate_to(hsize_t rows);
   // rows[k]: the row of the k-th field, as many floats as its shape holds.
   void append(double time, const std::vector<const float*>& rows);
   std::vector<double> constant(const std::string& name) const;  // a constant dataset, by relative path
