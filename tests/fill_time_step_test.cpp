@@ -27,7 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kReference = fs::path(HOPPERFLOW_TEST_DATA).parent_path().parent_path() / "configs" / "reference.ini";
+const fs::path kReference = fs::path(HOPPERFLOW_SOURCE_DIR) / "configs" / "reference.ini";
 
 double half_limit_for(double d_min, const SimulationSettings& s, double density) {
   Particles lightest;

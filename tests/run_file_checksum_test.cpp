@@ -34,7 +34,7 @@ namespace {
 
 // Session 10's format: version-1 object headers and this code's checksum of the attributes.
 std::string version_1_headers(const std::string& seed) {
-  return (std::filesystem::path(HOPPERFLOW_TEST_DATA).parent_path().parent_path() / "fuzz/corpus/run_file_version_1_headers" / seed)
+  return (std::filesystem::path(HOPPERFLOW_SOURCE_DIR) / "fuzz/corpus/run_file_version_1_headers" / seed)
       .string();
 }
 constexpr const char* kHeaderChecksumFailed = "is damaged: HDF5 cannot open it (unable to open group (incorrect metadata checksum";
@@ -200,7 +200,7 @@ TEST(RunFileChecksum, AFlippedBitInARecordOfTheDischargeOrInItsChecksumIsRefused
 // stated size, overrunning it (AddressSanitizer: heap-buffer-overflow in H5VM_memcpyvv under
 // H5Dread). The size is now checked against the chunk's shape before any read.
 TEST(RunFileChecksum, AChunkWhoseIndexedSizeIsNotItsShapesIsRefusedBeforeHdf5ReadsIt) {
-  const std::string found = (std::filesystem::path(HOPPERFLOW_TEST_DATA).parent_path().parent_path() /
+  const std::string found = (std::filesystem::path(HOPPERFLOW_SOURCE_DIR) /
                              "fuzz/findings/run_file_discharge_chunk_of_size_0.h5").string();
   TempDir dir("run_checksum_chunk_size");
   const std::string copy = (dir.path / "run.h5").string();

@@ -473,7 +473,7 @@ TEST(RunFile, ResumeDeletesOrKeepsAFrameWhoseLinkCountAKillToreInAFileOfVersion1
   TempDir tmp;
   const std::string path = tmp.file("run.h5");
   const fs::path old_format =
-      fs::path(HOPPERFLOW_TEST_DATA).parent_path().parent_path() / "fuzz/corpus/run_file_version_1_headers/tiny_run_frames_sealed_config.h5";
+      fs::path(HOPPERFLOW_SOURCE_DIR) / "fuzz/corpus/run_file_version_1_headers/tiny_run_frames_sealed_config.h5";
   auto restore = [&] {
     fs::remove(path);
     fs::remove(tmp.file("run.xdmf"));
