@@ -431,20 +431,20 @@ std::vector<double> frame_times(const std::string& path) {
 // A resume refused on a damaged record must not have cut anything before it found the damage:
 // the frames after the checkpoint, the discharge record and the in-situ rows are what a user
 // may still analyse, or resume from an older checkpoint (found by review in session 18: the
-// frames went first).
+// frames went first). Two in-situ groups, the sound one first in the order they are read, so
+// that cutting it before reading the other shows.
 TEST(RunFile, AResumeRefusedOnADamagedRecordLeavesEveryFrameAndRecordInPlace) {
   auto p = make_grains(3);
-  const hf::SeriesLayout probe{"/probe", {}, {}, {{"value", {2}}}};
-  for (const char* missing : {"/discharge/grains_passed", "/probe/value"}) {
+  for (const char* missing : {"/discharge/grains_passed", "/probe_b/value"}) {
     TempDir tmp;
     const std::string path = tmp.file("run.h5");
     {
       hf::RunFileWriter w(path, hf::Config(), p);
-      w.create_series(probe);
+      for (const char* group : {"/probe_a", "/probe_b"}) w.create_series({group, {}, {}, {{"value", {2}}}});
       for (int i = 0; i <= 50; ++i) {
         w.append_discharge(0.01 * i, i, 2.0 * i);
         const float row[2] = {float(i), -float(i)};
-        w.append_series("/probe", 0.01 * i, {row});
+        for (const char* group : {"/probe_a", "/probe_b"}) w.append_series(group, 0.01 * i, {row});
         if (i % 10 == 0) w.append_frame(0.01 * i, p, coordination_of(p));
       }
     }
@@ -457,10 +457,8 @@ TEST(RunFile, AResumeRefusedOnADamagedRecordLeavesEveryFrameAndRecordInPlace) {
     ASSERT_EQ(frame_times(path), all_frames);
     EXPECT_THROW(hf::RunFileWriter::reopen_for_resume(path, 0.25), hf::IoError) << missing;
     EXPECT_EQ(frame_times(path), all_frames) << missing;
-    for (const char* kept : {"/discharge/time", "/discharge/mass_passed", "/probe/time"}) {
-      if (std::string(kept) == missing) continue;
+    for (const char* kept : {"/discharge/time", "/discharge/mass_passed", "/probe_a/time", "/probe_a/value", "/probe_b/time"})
       EXPECT_EQ(shape_of(path, kept).dims.at(0), 51u) << missing << ": " << kept;
-    }
   }
 }
 

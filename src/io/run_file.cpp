@@ -250,9 +250,8 @@ RunFileWriter RunFileWriter::reopen_for_resume(const std::string& path, double t
     s->set_precision(h5::read_string_attr(cfg, "output.precision", path));
   }
   s->frames = h5::open_group(s->file, "/frames", path);
-  // Everything is read and checked before anything is cut, so that a resume refused on a
-  // damaged record leaves every frame and record where it was. (A torn link count is repaired
-  // while the frame is open: closed at a count of 0, HDF5 would free the frame.)
+  // Read and check all, then cut (run_file.hpp). A torn link count is repaired while the frame
+  // is open, not later: closed at a count of 0, HDF5 would free the frame.
   std::vector<std::string> doomed, damage;
   bool any = false;
   std::size_t last_kept = 0;

@@ -62,9 +62,10 @@ class RunFileWriter {
   // Opens an existing run file to continue from a checkpoint taken at `time`: deletes the
   // frames with time > `time` and the discharge records with time > `time` (exact
   // comparisons: the frame written at the checkpoint time itself is kept), and continues the
-  // frame numbering after the last frame kept. A frame damaged by a kill is deleted too. A
-  // file refused (IoError: a record damaged or missing) is left as it was found, but for a frame
-  // link count torn by a kill, which is repaired.
+  // frame numbering after the last frame kept. A frame damaged by a kill is deleted too.
+  // Nothing is cut before every frame and record has been read and checked, so a file refused
+  // for a damaged or missing record (IoError) keeps them all; only a frame link count torn by a
+  // kill has been repaired.
   static RunFileWriter reopen_for_resume(const std::string& path, double time);
 
   RunFileWriter(RunFileWriter&&) noexcept;

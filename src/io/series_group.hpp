@@ -10,8 +10,8 @@
 //
 // Crash safety follows the run file's (run_file.hpp): rows are chunks of their own, written
 // once each, and what reaches the disk between flushes is never referenced by the last
-// flushed metadata. A kill can leave the fields one row longer than `time`; readers and
-// truncate_to cut every field to the length of `time`.
+// flushed metadata. A kill can leave the fields one row longer than `time`; readers and a
+// resume (rows_through, then truncate_to) keep the rows that `time`, `checksum` and every field hold.
 #include <hdf5.h>
 
 #include <map>
