@@ -100,8 +100,10 @@ def regime_figure(name, key, points, out):
     ax.plot(x[periodic], peak[periodic], "ko", ms=7, label="periodic")
     ax.plot(x[~periodic], peak[~periodic], "ko", mfc="none", ms=7, label="aperiodic")
     ax.set_ylabel("max autocorrelation of velocity at the probe [-]")
-    ax.set_title(f"series {name}: regime against {key} (from the study table)", fontsize=9)
-    ax.legend(fontsize=8)
+    fig.suptitle(f"series {name}: regime against {key} (from the study table)", fontsize=9)
+    # Above the plot: inside it, a legend hides a noise bar wherever the bars are long
+    # (matplotlib's "best" does not see the bars).
+    ax.legend(fontsize=8, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=3, frameon=False)
     T, lag = col("period_velocity"), col("peak_lag_velocity")
     axT.plot(x[periodic], T[periodic], "bs", label="period T (periodic)")
     axT.plot(x[~periodic], lag[~periodic], "bs", mfc="none", label="dominant peak's lag (aperiodic)")
