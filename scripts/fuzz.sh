@@ -14,6 +14,8 @@
 #        HOPPERFLOW_FUZZ_TIMEOUT: seconds of wall time an input may take (default 10). libFuzzer's
 #        timeout is an alarm, not CPU time: beside other work at a lower nice a fuzzer can wait
 #        that long for the CPU, so a timeout found on a busy machine must be re-run alone.
+#        HOPPERFLOW_FUZZ_SCRATCH: the folder in which a fresh folder for the targets' input files is
+#        made, and removed when the script ends (default /dev/shm when writable, else BUILD/tmp).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -29,6 +31,17 @@ CC=clang CXX=clang++ nice -n 10 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWit
   -DHOPPERFLOW_FUZZ=ON -DHOPPERFLOW_TESTS=OFF >/dev/null || build_failed
 nice -n 10 cmake --build "$build" -j2 --target "${targets[@]/%/_fuzz}" >/dev/null || build_failed
 
+# Every text and mesh input is written to a file before it is parsed: on a disk that is the
+# fuzzer's bound (grain_csv ran 780 inputs a second on this machine's disk, 14,200 on tmpfs).
+scratch_base=${HOPPERFLOW_FUZZ_SCRATCH:-}
+if [ -z "$scratch_base" ]; then
+  scratch_base=$build/tmp
+  [ -d /dev/shm ] && [ -w /dev/shm ] && scratch_base=/dev/shm
+fi
+mkdir -p "$scratch_base"
+scratch_root=$(realpath "$(mktemp -d "$scratch_base/hopperflow-fuzz.XXXXXX")")
+trap 'rm -rf "$scratch_root"' EXIT
+
 status=0
 printf '%-11s %8s %12s %6s %6s %7s  %s\n' target cpu_s executions cov ft corpus findings
 for t in "${targets[@]}"; do
@@ -39,7 +52,7 @@ for t in "${targets[@]}"; do
   # -timeout 10 by default: one input of a few KB taking seconds is a hang worth keeping.
   # The targets' scratch folders (fuzz/fuzz_input.cpp) go here: a sanitizer's report ends a
   # fuzzer without its cleanup, and -fork ends many.
-  scratch=$(realpath "$build")/tmp/$t
+  scratch=$scratch_root/$t
   mkdir -p "$scratch"
   rc=0
   TIMEFORMAT='%U %S'  # bash's own time: user and system CPU seconds of the fuzzer
