@@ -102,6 +102,19 @@ TEST(AnalysisFigures, MakeFiguresAndSweepFiguresWriteEveryPlot) {
   fs::remove_all(d);
 }
 
+// The sweep figure draws the discharge rate and the period from zero, to 1.15 of the largest:
+// two rates 0.2 % apart do not fill the panel as a trend (tests/sweep_axes_from_zero.py).
+TEST(AnalysisFigures, SweepRateAndPeriodAxesStartAtZero) {
+  if (!python_has_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib/h5py/numpy: figure scripts not tested";
+  const fs::path out = fs::temp_directory_path() / ("hf_axes_" + std::to_string(getpid()) + ".txt");
+  const std::string source = HOPPERFLOW_SOURCE_DIR;
+  ASSERT_EQ(std::system(("PYTHONPATH=" + source + "/analysis/plots /usr/bin/python3 " + source +
+                         "/tests/sweep_axes_from_zero.py > " + out.string()).c_str()),
+            0);
+  EXPECT_EQ(read_text_file(out), "rate 0 380.995\nperiod 0 0.78085\n");
+  fs::remove(out);
+}
+
 // A sweep panel's one legend for its two y axes goes where it hides least of either axis' lines,
 // markers and error bars (lower right first), segments between markers included
 // (tests/sweep_legend_places.py has the cases).

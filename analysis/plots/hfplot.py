@@ -124,8 +124,9 @@ def log_scale_fits(x):
     return x.size > 1 and x.min() > 0 and x.max() / x.min() > 10
 
 
-def period_axis_from_zero(ax, *periods):
-    """Autoscaled, two periods 1 % apart would fill the axis and read as a trend: draw T from zero."""
-    longest = np.nanmax(np.concatenate([np.asarray(p, dtype=float).ravel() for p in periods]), initial=0.0)
+def axis_from_zero(ax, *values):
+    """Autoscaled, two periods (or discharge rates) 1 % apart would fill the axis and read as a
+    trend: draw the quantity from zero."""
+    longest = np.nanmax(np.concatenate([np.asarray(v, dtype=float).ravel() for v in values]), initial=0.0)
     if longest > 0:
         ax.set_ylim(0.0, 1.15 * longest)

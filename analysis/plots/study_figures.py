@@ -24,7 +24,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import numpy as np  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
-from hfplot import log_scale_fits, period_axis_from_zero, save  # noqa: E402
+from hfplot import log_scale_fits, axis_from_zero, save  # noqa: E402
 
 REQUIRED = ("series", "key", "value", "regime", "max_autocorrelation_velocity", "band_velocity",
             "period_velocity", "peak_lag_velocity")
@@ -108,7 +108,7 @@ def regime_figure(name, key, points, out):
     axT.plot(x[periodic], T[periodic], "bs", label="period T (periodic)")
     axT.plot(x[~periodic], lag[~periodic], "bs", mfc="none", label="dominant peak's lag (aperiodic)")
     axT.set_ylabel("T [time units]")
-    period_axis_from_zero(axT, T[periodic], lag[~periodic])
+    axis_from_zero(axT, T[periodic], lag[~periodic])
     axT.set_xlabel(key)
     axT.legend(fontsize=8)
     if log_scale_fits(x):

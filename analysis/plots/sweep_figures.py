@@ -5,7 +5,7 @@ usage: /usr/bin/python3 analysis/plots/sweep_figures.py SUMMARY_JSON... --param 
                         [--analysis ANALYSIS_H5...]
 
 Four-panel plot against the varied parameter (its value is read from each summary's copied run
-config, key `section.key`): discharge rate; velocity mean +- std and COV at the probe; coordination
+config, key `section.key`): discharge rate (from zero); velocity mean +- std and COV at the probe; coordination
 mean +- std and COV at the probe; maximum autocorrelation of velocity and the period where it occurs
 (hollow: the dominant peak's lag of a run whose status is not "periodic"). A varied value spanning
 more than a decade is drawn on a log axis.
@@ -23,7 +23,7 @@ import numpy as np  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
-from hfplot import Analysis, load_summary, log_scale_fits, period_axis_from_zero, save  # noqa: E402
+from hfplot import Analysis, load_summary, log_scale_fits, axis_from_zero, save  # noqa: E402
 
 
 def value(summary, key):
@@ -123,6 +123,7 @@ def four_panels(runs, param, out):
     twins = []  # (axis, its twin): each pair gets one legend once the scales are final
     ax = axes[0, 0]
     ax.plot(x, g("discharge_rate"), "ko-")
+    axis_from_zero(ax, g("discharge_rate"))
     ax.set_ylabel("discharge rate [mass/time]")
     ax.set_title("discharge rate", fontsize=9)
     for ax, q, name, unit in ((axes[0, 1], "velocity", "velocity magnitude", "D/time"),
@@ -147,7 +148,7 @@ def four_panels(runs, param, out):
         ax2.plot(x[other], peak[other], "bs", mfc="none", label="dominant peak, not periodic")
     ax2.set_ylabel("period T [time units]", color="b")
     ax.set_ylim(min(0.0, np.nanmin(g("max_autocorrelation_velocity"), initial=0.0)), 1.0)
-    period_axis_from_zero(ax2, g("period_velocity"), peak)
+    axis_from_zero(ax2, g("period_velocity"), peak)
     ax.set_title("periodicity of velocity at the probe", fontsize=9)
     for a in axes[1]:
         a.set_xlabel(param)

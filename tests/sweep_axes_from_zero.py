@@ -1,0 +1,20 @@
+"""The sweep figure's discharge-rate and period axes start at zero: two damping points whose rates
+differ by 0.2 % (330.7, 331.3, within the fit's scatter) must not fill the panel as a trend. Prints
+the y limits of both panels. Run by tests/analysis_figures_test.cpp with analysis/plots on PYTHONPATH."""
+import matplotlib
+matplotlib.use("Agg")
+import sweep_figures  # noqa: E402
+
+
+def summary(rate, period):
+    return {"discharge_rate": rate, "velocity_mean": 0.6, "velocity_std": 0.2, "velocity_cov": 0.33,
+            "coordination_mean": 3.8, "coordination_std": 0.3, "coordination_cov": 0.08,
+            "max_autocorrelation_velocity": 0.8, "period_velocity": period, "peak_lag_velocity": period}
+
+
+figures = []
+sweep_figures.save = lambda fig, out, name: figures.append(fig)  # keep the figure instead of writing it
+sweep_figures.four_panels([(0.1, summary(330.7, 0.679)), (0.2, summary(331.3, 0.643))], "contact.damping_ratio", "-")
+rate_axis, period_axis = figures[0].axes[0], figures[0].axes[-1]
+print("rate %g %g" % rate_axis.get_ylim())
+print("period %.5g %.5g" % period_axis.get_ylim())
