@@ -102,16 +102,17 @@ TEST(AnalysisFigures, MakeFiguresAndSweepFiguresWriteEveryPlot) {
   fs::remove_all(d);
 }
 
-// The sweep figure draws the discharge rate and the period from zero, to 1.15 of the largest:
-// two rates 0.2 % apart do not fill the panel as a trend (tests/sweep_axes_from_zero.py).
-TEST(AnalysisFigures, SweepRateAndPeriodAxesStartAtZero) {
+// The sweep figures draw the discharge rate and the period from zero, to 1.15 of the largest (two
+// rates 0.2 % apart do not fill the panel as a trend), and each axial COV profile up to the lowest
+// free surface of its window, the whole axis where none is known (tests/sweep_figure_ranges.py).
+TEST(AnalysisFigures, SweepRateAndPeriodFromZeroProfilesUpToTheSurface) {
   if (!python_has_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib/h5py/numpy: figure scripts not tested";
-  const fs::path out = fs::temp_directory_path() / ("hf_axes_" + std::to_string(getpid()) + ".txt");
+  const fs::path out = fs::temp_directory_path() / ("hf_ranges_" + std::to_string(getpid()) + ".txt");
   const std::string source = HOPPERFLOW_SOURCE_DIR;
   ASSERT_EQ(std::system(("PYTHONPATH=" + source + "/analysis/plots /usr/bin/python3 " + source +
-                         "/tests/sweep_axes_from_zero.py > " + out.string()).c_str()),
+                         "/tests/sweep_figure_ranges.py > " + out.string()).c_str()),
             0);
-  EXPECT_EQ(read_text_file(out), "rate 0 380.995\nperiod 0 0.78085\n");
+  EXPECT_EQ(read_text_file(out), "rate 0 380.995\nperiod 0 0.78085\nprofile tops 5.5 10\nprofile tops 5.5 10\n");
   fs::remove(out);
 }
 

@@ -292,9 +292,13 @@ def fig_cov(a, out):
     fig, axes = plt.subplots(1, 2, figsize=(10, 5), sharey=True)
     for ax, q in zip(axes, ["speed", "coordination"]):
         ax.plot(a[f"/axis/cov/{q}"], z, "k-", lw=1, label="COV = std / mean")
+        # Above it a point is in the material only part of the window: its COV is the surface passing.
+        if np.isfinite(a.s("surface_min")):
+            ax.axhline(a.s("surface_min"), color="0.5", ls=":", lw=1, label="lowest free surface of the window")
         ax.set_xlabel(f"COV of {LABELS[q][0]} [-]")
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("height z on the axis [D]")
+    axes[1].legend(fontsize=8)
     fig.tight_layout()
     return save(fig, out, "cov_profiles")
 

@@ -9,7 +9,8 @@ config, key `section.key`): discharge rate (from zero); velocity mean +- std and
 mean +- std and COV at the probe; maximum autocorrelation of velocity and the period where it occurs
 (hollow: the dominant peak's lag of a run whose status is not "periodic"). A varied value spanning
 more than a decade is drawn on a log axis.
-Also the axial COV profiles of velocity and coordination of all runs on one plot: from the
+Also the axial COV profiles of velocity and coordination of all runs on one plot, each up to the
+lowest free surface of its window (`surface_min`; where no surface is known, the whole axis): from the
 analysis.h5 files given with --analysis, else from each run's analysis.h5 beside its summary.json,
 else from the profiles its summary.json keeps (`axis_cov_profiles`, every ~0.1 D; a study commits
 summaries, not analysis files). Runs with neither are left out of that plot. PNG and PDF.
@@ -165,7 +166,8 @@ def four_panels(runs, param, out):
 
 def analysis_profiles(path, param):
     a = Analysis(path)
-    return f"{param} = {a.config.get(param, '?')}", a["/grid/axis/z"], a["/axis/cov/speed"], a["/axis/cov/coordination"]
+    return (f"{param} = {a.config.get(param, '?')}", a["/grid/axis/z"], a["/axis/cov/speed"], a["/axis/cov/coordination"],
+            a.s("surface_min"))
 
 
 def summary_profiles(summary, param):
@@ -174,20 +176,25 @@ def summary_profiles(summary, param):
     if p is None:
         return None
     col = lambda k: np.array([np.nan if v is None else v for v in p[k]], dtype=float)  # noqa: E731
-    return f"{param} = {summary.get('config', {}).get(param, '?')}", col("z"), col("speed"), col("coordination")
+    return (f"{param} = {summary.get('config', {}).get(param, '?')}", col("z"), col("speed"), col("coordination"),
+            value(summary, "surface_min"))
 
 
 def cov_profiles(profiles, out):
     fig, axes = plt.subplots(1, 2, figsize=(10, 5), sharey=True)
-    for lab, z, speed, coordination in profiles:
-        axes[0].plot(speed, z, lw=1, label=lab)
-        axes[1].plot(coordination, z, lw=1, label=lab)
+    for lab, z, speed, coordination, surface in profiles:
+        # Above the lowest free surface of its window a point is in the material only part of the
+        # time: its COV measures the surface passing, not the flow's fluctuations.
+        below = z <= surface if np.isfinite(surface) else np.ones(len(z), dtype=bool)
+        axes[0].plot(speed[below], z[below], lw=1, label=lab)
+        axes[1].plot(coordination[below], z[below], lw=1, label=lab)
     axes[0].set_xlabel("COV of velocity magnitude [-]")
     axes[1].set_xlabel("COV of coordination number [-]")
     axes[0].set_ylabel("height z on the axis [D]")
     for ax in axes:
         ax.grid(alpha=0.3)
     axes[1].legend(fontsize=8)
+    fig.suptitle("each profile up to the lowest free surface of its window", fontsize=9)
     fig.tight_layout()
     return save(fig, out, "sweep_cov_profiles")
 

@@ -1,8 +1,11 @@
-"""The sweep figure's discharge-rate and period axes start at zero: two damping points whose rates
-differ by 0.2 % (330.7, 331.3, within the fit's scatter) must not fill the panel as a trend. Prints
-the y limits of both panels. Run by tests/analysis_figures_test.cpp with analysis/plots on PYTHONPATH."""
+"""What the sweep figures draw: the discharge-rate and period axes from zero (two damping points
+whose rates differ by 0.2 %, within the fit's scatter, must not fill the panel as a trend), and each
+axial COV profile up to the lowest free surface of its window, the whole axis where none is known.
+Prints the y limits of both panels and the top of each profile drawn. Run by
+tests/analysis_figures_test.cpp with analysis/plots on PYTHONPATH."""
 import matplotlib
 matplotlib.use("Agg")
+import numpy as np  # noqa: E402
 import sweep_figures  # noqa: E402
 
 
@@ -18,3 +21,9 @@ sweep_figures.four_panels([(0.1, summary(330.7, 0.679)), (0.2, summary(331.3, 0.
 rate_axis, period_axis = figures[0].axes[0], figures[0].axes[-1]
 print("rate %g %g" % rate_axis.get_ylim())
 print("period %.5g %.5g" % period_axis.get_ylim())
+
+z = np.linspace(0.0, 10.0, 21)
+cov = np.full_like(z, 0.1)
+sweep_figures.cov_profiles([("a", z, cov, cov, 5.5), ("b", z, cov, cov, float("nan"))], "-")
+for axis in figures[1].axes:
+    print("profile tops", " ".join("%g" % max(line.get_ydata()) for line in axis.get_lines()))
