@@ -13,7 +13,7 @@ std::string& dir_name() {
   return dir;
 }
 // At libFuzzer's normal end (exit()). A sanitizer's report ends the process without it, which is
-// why scripts/fuzz.sh points TMPDIR into its build folder.
+// why scripts/fuzz.sh points TMPDIR into a scratch folder of its own, which it removes.
 void remove_dir() {
   std::error_code ec;
   std::filesystem::remove_all(dir_name(), ec);

@@ -5,7 +5,7 @@
 # fuzz/corpus/TARGET/, which it only reads. Crash, leak, timeout and out-of-memory inputs go to
 # build-fuzz/crashes/TARGET/; the run's output to build-fuzz/logs/TARGET.log.
 # Prints a line a target (CPU seconds, executions, coverage, crash files); exits 1 on any finding,
-# 2 if the build fails, 3 if a fuzzer was interrupted (SIGINT or SIGTERM: libFuzzer's exit 72)
+# 2 if the build or the scratch folder fails, 3 if a fuzzer was interrupted (SIGINT or SIGTERM: libFuzzer's exit 72)
 # before its time without a finding; an interrupt (Ctrl-C reaches the fuzzer first) stops the list.
 # usage: scripts/fuzz.sh [SECONDS] [TARGET ...]   (targets: config grain_csv mesh_obj mesh_stl
 #        sweep_plan run_file run_contents; default all).  HOPPERFLOW_FUZZ_BUILD: the build folder.
@@ -15,7 +15,8 @@
 #        timeout is an alarm, not CPU time: beside other work at a lower nice a fuzzer can wait
 #        that long for the CPU, so a timeout found on a busy machine must be re-run alone.
 #        HOPPERFLOW_FUZZ_SCRATCH: the folder in which a fresh folder for the targets' input files is
-#        made, and removed when the script ends (default /dev/shm when writable, else BUILD/tmp).
+#        made; that fresh folder is removed when the script ends, or by a later run once the script
+#        that made it is gone (killed) (default /dev/shm when writable, else BUILD/tmp).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -38,9 +39,17 @@ if [ -z "$scratch_base" ]; then
   scratch_base=$build/tmp
   [ -d /dev/shm ] && [ -w /dev/shm ] && scratch_base=/dev/shm
 fi
-mkdir -p "$scratch_base"
-scratch_root=$(realpath "$(mktemp -d "$scratch_base/hopperflow-fuzz.XXXXXX")")
-trap 'rm -rf "$scratch_root"' EXIT
+# The folder is named after this script's PID: a kill (ctest's timeout, SIGKILL) skips the trap,
+# and a later run removes what such a run left in memory.
+scratch_root=$(mkdir -p "$scratch_base" && mktemp -d "$scratch_base/hopperflow-fuzz.$$.XXXXXX") ||
+  { echo "fuzz.sh: cannot make a scratch folder in $scratch_base (HOPPERFLOW_FUZZ_SCRATCH)" >&2; exit 2; }
+scratch_root=$(realpath "$scratch_root")
+trap 'rm -rf "$scratch_root" || true' EXIT
+for stale in "$scratch_base"/hopperflow-fuzz.*.*; do
+  owner=${stale##*/hopperflow-fuzz.}
+  owner=${owner%%.*}
+  [[ $owner =~ ^[0-9]+$ ]] && ! kill -0 "$owner" 2>/dev/null && rm -rf "$stale"
+done
 
 status=0
 printf '%-11s %8s %12s %6s %6s %7s  %s\n' target cpu_s executions cov ft corpus findings

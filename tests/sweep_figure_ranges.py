@@ -22,8 +22,11 @@ rate_axis, period_axis = figures[0].axes[0], figures[0].axes[-1]
 print("rate %g %g" % rate_axis.get_ylim())
 print("period %.5g %.5g" % period_axis.get_ylim())
 
-z = np.linspace(0.0, 10.0, 21)
-cov = np.full_like(z, 0.1)
-sweep_figures.cov_profiles([("a", z, cov, cov, 5.5), ("b", z, cov, cov, float("nan"))], "-")
+# Profiles as summary.json keeps them: one with its surface, one without (a summary of before it).
+z = np.linspace(0.0, 10.0, 21).tolist()
+kept = {"z": z, "speed": [0.1] * len(z), "coordination": [0.05] * len(z)}
+with_surface = {"config": {"contact.friction": "0.4"}, "surface_min": 5.5, "axis_cov_profiles": kept}
+without = {"config": {"contact.friction": "0.6"}, "axis_cov_profiles": kept}
+sweep_figures.cov_profiles([sweep_figures.summary_profiles(s, "contact.friction") for s in (with_surface, without)], "-")
 for axis in figures[1].axes:
     print("profile tops", " ".join("%g" % max(line.get_ydata()) for line in axis.get_lines()))

@@ -293,7 +293,8 @@ def fig_cov(a, out):
     for ax, q in zip(axes, ["speed", "coordination"]):
         ax.plot(a[f"/axis/cov/{q}"], z, "k-", lw=1, label="COV = std / mean")
         # Above it a point is in the material only part of the window: its COV is the surface passing.
-        if np.isfinite(a.s("surface_min")):
+        # A window without any surface found reports the hopper's height: nothing to mark.
+        if np.isfinite(a.s("surface_min")) and a.s("surface_min") < a.H:
             ax.axhline(a.s("surface_min"), color="0.5", ls=":", lw=1, label="lowest free surface of the window")
         ax.set_xlabel(f"COV of {LABELS[q][0]} [-]")
         ax.grid(alpha=0.3)
