@@ -26,12 +26,21 @@ std::string duration_text(double s) {
 }
 }  // namespace
 
-Progress::Progress(std::string stage, double total_time) : Progress(std::move(stage), total_time, std::cerr, isatty(2)) {}
+std::string settling_detail(double ke_per_grain, double ke_threshold) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "KE/grain %.3g (settled below %.3g)", ke_per_grain, ke_threshold);
+  return buf;
+}
 
-Progress::Progress(std::string stage, double total_time, std::ostream& out, bool tty, std::string prefix)
+Progress::Progress(std::string stage, double total_time, bool total_is_limit)
+    : Progress(std::move(stage), total_time, std::cerr, isatty(2), "", total_is_limit) {}
+
+Progress::Progress(std::string stage, double total_time, std::ostream& out, bool tty, std::string prefix,
+                   bool total_is_limit)
     : stage_(std::move(stage)),
       prefix_(std::move(prefix)),
       total_(total_time),
+      total_is_limit_(total_is_limit),
       out_(out),
       tty_(tty),
       start_(Clock::now()),
@@ -45,10 +54,16 @@ std::string Progress::line(double sim_time, std::uint64_t steps, std::size_t gra
   // ETA from the simulated-time rate so far: the step count of a stage is not known ahead.
   const double simulated = sim_time - start_sim_;
   const double eta = measured && simulated > 0 ? (total_ - sim_time) * wall / simulated : NAN;
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%s  t = %.4g / %.4g (%3.0f%%)  %s steps/s  %zu grains  ETA %s", stage_.c_str(),
-                sim_time, total_, total_ > 0 ? 100.0 * std::min(1.0, std::max(0.0, sim_time / total_)) : 100.0, rate,
-                grains, duration_text(eta).c_str());
+  char at[64];
+  if (total_is_limit_)  // a percentage of a limit would read as how far the stage is
+    std::snprintf(at, sizeof at, "t = %.4g (at most %.4g)", sim_time, total_);
+  else
+    std::snprintf(at, sizeof at, "t = %.4g / %.4g (%3.0f%%)", sim_time, total_,
+                  total_ > 0 ? 100.0 * std::min(1.0, std::max(0.0, sim_time / total_)) : 100.0);
+  char buf[384];
+  std::snprintf(buf, sizeof buf, "%s  %s  %s steps/s  %zu grains%s%s  ETA %s%s", stage_.c_str(), at, rate, grains,
+                detail_.empty() ? "" : "  ", detail_.c_str(), total_is_limit_ && std::isfinite(eta) ? "at most " : "",
+                duration_text(eta).c_str());
   return buf;
 }
 
@@ -64,9 +79,10 @@ void Progress::draw(double wall) {
   drawn_ = true;
 }
 
-void Progress::update(double sim_time, std::uint64_t steps_done, std::size_t grains_left) {
+void Progress::update(double sim_time, std::uint64_t steps_done, std::size_t grains_left, std::string detail) {
   if (!started_) start_sim_ = sim_time;
   started_ = true;
+  detail_ = std::move(detail);
   sim_ = sim_time;
   steps_ = steps_done;
   grains_ = grains_left;

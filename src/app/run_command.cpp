@@ -177,12 +177,15 @@ int hf::app::run_main(int argc, char** argv) {
       if (!logged || bar_stage != p.stage) {
         if (bar) bar->finish();
         if (logged) logged->finish();
-        if (!term.quiet) bar = std::make_unique<hf::app::Progress>(p.stage, p.end_time);
-        logged = std::make_unique<hf::app::Progress>(p.stage, p.end_time, log_file, false, "progress: ");
+        // The fill ends once it has settled: fill.max_time is only its limit.
+        const bool limit = p.ke_threshold >= 0;
+        if (!term.quiet) bar = std::make_unique<hf::app::Progress>(p.stage, p.end_time, limit);
+        logged = std::make_unique<hf::app::Progress>(p.stage, p.end_time, log_file, false, "progress: ", limit);
         bar_stage = p.stage;
       }
-      if (bar) bar->update(p.time, p.steps, p.grains);
-      logged->update(p.time, p.steps, p.grains);
+      const std::string detail = p.ke_threshold >= 0 ? hf::app::settling_detail(p.ke_per_grain, p.ke_threshold) : "";
+      if (bar) bar->update(p.time, p.steps, p.grains, detail);
+      logged->update(p.time, p.steps, p.grains, detail);
       term.progress_shown = bar && isatty(STDERR_FILENO);
     };
     const hf::RunSummary s = hf::run_simulation(req);

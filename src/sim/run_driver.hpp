@@ -30,6 +30,7 @@ struct RunProgress {
   std::size_t grains = 0;    // grains left (discharge) or in the fill
   double eta_seconds = -1;   // -1 when unknown
   double ke_per_grain = -1;  // fill only
+  double ke_threshold = -1;  // fill only: it has settled once ke_per_grain is below this
 };
 
 // What an observer made by the driver may use: the run's config, its open run file (when

@@ -17,16 +17,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
-FillProgress fill_progress(const RunRequest& req, double max_time) {
+FillProgress fill_progress(const RunRequest& req, const FillSettings& fill) {
   if (!req.progress) return {};
   const auto t0 = std::chrono::steady_clock::now();
-  return [&req, max_time, t0](double t, double ke, std::size_t n, std::uint64_t steps) {
+  return [&req, max_time = fill.max_time, threshold = fill.ke_threshold, t0](double t, double ke, std::size_t n,
+                                                                            std::uint64_t steps) {
     RunProgress p;
     p.stage = "fill";
     p.time = t;
     p.end_time = max_time;
     p.grains = n;
     p.ke_per_grain = ke;
+    p.ke_threshold = threshold;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // The fill's own step count: its dt (fill.dt, maybe lowered) is not the discharge's.
     p.steps = steps;
@@ -58,7 +60,7 @@ std::optional<FillState> fill_hopper(const FillContext& ctx, const std::string& 
   fs::create_directories(fs::absolute(ctx.checkpoint_path).parent_path());
   const double density = c.real("sample.density");
   FillResult fr = run_fill(sample.diameter, *ctx.hopper, density, fset, fill,
-                           fill_progress(ctx.request, fill.max_time), fck);
+                           fill_progress(ctx.request, fill), fck);
   out.fill_steps = fr.steps;
   out.fill_time = fr.time;
   out.fill_wall_seconds = fr.wall_seconds;
