@@ -17,6 +17,17 @@ namespace {
 bool python_has_matplotlib() {
   return std::system("/usr/bin/python3 -c 'import matplotlib, h5py, numpy' >/dev/null 2>&1") == 0;
 }
+
+// What a case script of tests/ prints, run with analysis/plots on PYTHONPATH; "exit N" if it fails.
+std::string output_of_plot_case(const std::string& script) {
+  const fs::path out = fs::temp_directory_path() / ("hf_case_" + std::to_string(getpid()) + ".txt");
+  const std::string source = HOPPERFLOW_SOURCE_DIR;
+  const int rc = std::system(("PYTHONPATH=" + source + "/analysis/plots /usr/bin/python3 " + source + "/tests/" +
+                              script + " > " + out.string()).c_str());
+  const std::string text = rc == 0 ? read_text_file(out) : "exit " + std::to_string(rc);
+  fs::remove(out);
+  return text;
+}
 }  // namespace
 
 TEST(AnalysisFigures, MakeFiguresAndSweepFiguresWriteEveryPlot) {
@@ -107,13 +118,8 @@ TEST(AnalysisFigures, MakeFiguresAndSweepFiguresWriteEveryPlot) {
 // free surface of its window, the whole axis where none is known (tests/sweep_figure_ranges.py).
 TEST(AnalysisFigures, SweepRateAndPeriodFromZeroProfilesUpToTheSurface) {
   if (!python_has_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib/h5py/numpy: figure scripts not tested";
-  const fs::path out = fs::temp_directory_path() / ("hf_ranges_" + std::to_string(getpid()) + ".txt");
-  const std::string source = HOPPERFLOW_SOURCE_DIR;
-  ASSERT_EQ(std::system(("PYTHONPATH=" + source + "/analysis/plots /usr/bin/python3 " + source +
-                         "/tests/sweep_figure_ranges.py > " + out.string()).c_str()),
-            0);
-  EXPECT_EQ(read_text_file(out), "rate 0 380.995\nperiod 0 0.78085\nprofile tops 5.5 10\nprofile tops 5.5 10\n");
-  fs::remove(out);
+  EXPECT_EQ(output_of_plot_case("sweep_figure_ranges.py"),
+            "rate 0 380.995\nperiod 0 0.78085\nprofile tops 5.5 10\nprofile tops 5.5 10\n");
 }
 
 // A sweep panel's one legend for its two y axes goes where it hides least of either axis' lines,
@@ -121,12 +127,6 @@ TEST(AnalysisFigures, SweepRateAndPeriodFromZeroProfilesUpToTheSurface) {
 // (tests/sweep_legend_places.py has the cases).
 TEST(AnalysisFigures, SweepLegendGoesWhereItHidesNoLineOfEitherAxis) {
   if (!python_has_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib/h5py/numpy: figure scripts not tested";
-  const fs::path out = fs::temp_directory_path() / ("hf_legend_" + std::to_string(getpid()) + ".txt");
-  const std::string source = HOPPERFLOW_SOURCE_DIR;
-  ASSERT_EQ(std::system(("PYTHONPATH=" + source + "/analysis/plots /usr/bin/python3 " + source +
-                         "/tests/sweep_legend_places.py > " + out.string()).c_str()),
-            0);
-  EXPECT_EQ(read_text_file(out),
+  EXPECT_EQ(output_of_plot_case("sweep_legend_places.py"),
             "lower right\nlower left\nupper right\ncenter right\nlower right\nlower left\nlower right\nclear\n");
-  fs::remove(out);
 }
