@@ -5,8 +5,9 @@
 # fuzz/corpus/TARGET/, which it only reads. Crash, leak, timeout and out-of-memory inputs go to
 # build-fuzz/crashes/TARGET/; the run's output to build-fuzz/logs/TARGET.log.
 # Prints a line a target (CPU seconds, executions, coverage, crash files); exits 1 on any finding,
-# 2 if the build or the scratch folder fails, 3 if a fuzzer was interrupted (SIGINT or SIGTERM: libFuzzer's exit 72)
-# before its time without a finding; an interrupt (Ctrl-C reaches the fuzzer first) stops the list.
+# 2 if the build or the scratch folder fails, 3 if a fuzzer was interrupted (SIGINT or SIGTERM:
+# libFuzzer's exit 72) before its time without a finding; an interrupt (Ctrl-C reaches the fuzzer
+# first) stops the list.
 # usage: scripts/fuzz.sh [SECONDS] [TARGET ...]   (targets: config grain_csv mesh_obj mesh_stl
 #        sweep_plan run_file run_contents; default all).  HOPPERFLOW_FUZZ_BUILD: the build folder.
 #        HOPPERFLOW_FUZZ_KEEP_GOING=1: go on after a finding (libFuzzer's -fork=1 -ignore_crashes=1),

@@ -8,8 +8,9 @@ namespace hf::app {
 
 // One status line for a long stage: stage, simulated time / total, steps per second, grains
 // left, a stage's own detail, ETA. A stage whose total is only a limit (the fill, which ends once
-// it has settled, at most at fill.max_time) says so, and its ETA is a bound. On a terminal the line is redrawn in place (\r) at most 4 times a second; when
-// the stream is not a terminal (a log file), a plain line is written every 30 s instead.
+// it has settled, at most at fill.max_time) says so, and its ETA is a bound. On a terminal the
+// line is redrawn in place (\r) at most 4 times a second; when the stream is not a terminal
+// (a log file), a plain line is written every 30 s instead.
 // The fill's detail: "KE/grain 0.0584 (settled below 0.001)".
 std::string settling_detail(double ke_per_grain, double ke_threshold);
 
